@@ -1,0 +1,111 @@
+/*---------------------------------------------------------------------------*\
+Application
+    interIbDemFoam
+
+Description
+    interFoam (two incompressible immiscible fluids, VoF) with resolved
+    particles computed by LIGGGHTS in the same MPI job.
+
+    Only the coupling is added here; every physics fragment (createFields.H,
+    alphaEqn, UEqn.H, pEqn.H) is interFoam's own from the v1912 source,
+    found through the include path. Without constant/demProperties the
+    solver is interFoam step for step.
+
+    Each time step: set the step (whole DEM steps) -> couple (send loads, run
+    the DEM, receive particles) -> PIMPLE loop -> write fluid and particles.
+
+Usage
+    interIbDemFoam [-parallel]; the case has constant/demProperties naming a
+    LIGGGHTS deck (see demCoupling.H).
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "dynamicFvMesh.H"
+#include "CMULES.H"
+#include "EulerDdtScheme.H"
+#include "localEulerDdtScheme.H"
+#include "CrankNicolsonDdtScheme.H"
+#include "subCycle.H"
+#include "immiscibleIncompressibleTwoPhaseMixture.H"
+#include "turbulentTransportModel.H"
+#include "pimpleControl.H"
+#include "fvOptions.H"
+#include "CorrectPhi.H"
+#include "fvcSmooth.H"
+#include "demCoupling.H"
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "interFoam with resolved particles: LIGGGHTS DEM in the same MPI job"
+    );
+
+    #include "postProcess.H"
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createDynamicFvMesh.H"
+    #include "initContinuityErrs.H"
+    #include "createDyMControls.H"
+    #include "createFields.H"
+    #include "createAlphaFluxes.H"
+    #include "initCorrectPhi.H"
+    #include "createUfIfPresent.H"
+    #include "createCoupling.H"
+
+    turbulence->validate();
+
+    if (!LTS)
+    {
+        #include "CourantNo.H"
+        #include "setInitialDeltaT.H"
+        coupling.adjustDeltaT(runTime);
+    }
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readDyMControls.H"
+
+        if (LTS)
+        {
+            #include "setRDeltaT.H"
+        }
+        else
+        {
+            #include "CourantNo.H"
+            #include "alphaCourantNo.H"
+            #include "setDeltaT.H"
+            coupling.adjustDeltaT(runTime);
+        }
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        coupling.evolve(runTime);
+
+        {
+            ekijoka::stepTimes::scope fluidTime
+            (
+                coupling.times(), ekijoka::stepTimes::fluid
+            );
+            #include "pimpleLoop.H"
+        }
+
+        runTime.write();
+        coupling.write(runTime);
+
+        runTime.printExecutionTime(Info);
+        coupling.endStep();
+    }
+
+    coupling.end();
+    Info<< "End\n" << endl;
+
+    return 0;
+}

@@ -1,0 +1,267 @@
+#include "demCoupling.H"
+#include "dictionaryChecks.H"
+#include "IOdictionary.H"
+#include "boundBox.H"
+#include <cmath>
+#include <fstream>
+
+Foam::ekijoka::demCoupling::demCoupling(const fvMesh& mesh, const vector& g)
+:
+    mesh_(mesh),
+    g_(g),
+    dictFile_("constant/demProperties"),
+    active_(false),
+    couplingInterval_(1),
+    demTimeStep_(0),
+    uncoupledTime_(0)
+{
+    IOobject io
+    (
+        "demProperties", mesh.time().constant(), mesh,
+        IOobject::MUST_READ, IOobject::NO_WRITE, false
+    );
+    if (!io.typeHeaderOk<IOdictionary>(true))
+    {
+        Info<< "ekijoka: DEM off (no " << dictFile_ << ")" << endl;
+        return;
+    }
+    active_ = true;
+    read(IOdictionary(io));
+}
+
+
+void Foam::ekijoka::demCoupling::read(const dictionary& dict)
+{
+    checkKeys(dict, {"deck", "couplingInterval", "exchange", "prescribedLoad"}, dictFile_);
+
+    const fileName deckName = readRequired<fileName>
+    (
+        dict, "deck", dictFile_, "deck \"DEM/in.liggghts\";"
+    );
+    const fileName caseDir = mesh_.time().globalPath();
+    const fileName deck = deckName.isAbsolute() ? deckName : caseDir/deckName;
+    if (!isFile(deck))
+    {
+        inputError
+        (
+            dictFile_, "deck", "file \"" + deckName + "\" not found (" + deck + ")",
+            "set deck to the LIGGGHTS input deck, relative to the case directory"
+        );
+    }
+    if (!std::ifstream(deck).good())
+    {
+        inputError
+        (
+            dictFile_, "deck", "file \"" + deckName + "\" cannot be read",
+            "make it readable (chmod u+r " + deckName + ")"
+        );
+    }
+
+    couplingInterval_ = readOptional<label>(dict, "couplingInterval", 1, dictFile_);
+    if (couplingInterval_ < 1)
+    {
+        inputError
+        (
+            dictFile_, "couplingInterval", "must be at least 1, not "
+          + Foam::name(couplingInterval_), "set couplingInterval 1;"
+        );
+    }
+    const word exchangeName =
+        readOptional<word>(dict, "exchange", "allToAll", dictFile_);
+    if (dict.found("prescribedLoad"))
+    {
+        if (!dict.isDict("prescribedLoad"))
+        {
+            inputError
+            (
+                dictFile_, "prescribedLoad", "must be a dictionary",
+                "write prescribedLoad { weightFactor 1; }"
+            );
+        }
+        load_.reset(new prescribedLoad(dict.subDict("prescribedLoad"), dictFile_));
+    }
+
+    dem_.reset(new liggghtsDriver(deck, caseDir/"log.liggghts"));
+    if (!dem_->hasAtomMap())
+    {
+        inputError
+        (
+            deckName, "atom_modify", "the coupling finds particles by tag",
+            "add 'atom_modify map array' before the simulation box is created"
+        );
+    }
+    if (!dem_->hasCouplingFix())
+    {
+        inputError
+        (
+            deckName, "fix couple/cfd", "the deck does not define the coupling fixes",
+            "add 'fix cfd all couple/cfd couple_every 1 mpi' and "
+            "'fix cfd2 all couple/cfd/force transfer_density yes'"
+        );
+    }
+    dem_->run(0);
+    demTimeStep_ = dem_->timeStep();
+
+    exchange_ = particleExchange::New(exchangeName, dem_(), dictFile_);
+    {
+        stepTimes::scope t(times_, stepTimes::exchange);
+        exchange_->receive(cloud_);
+    }
+    locate(true);
+
+    writer_.reset(new particleWriter(caseDir, mesh_.time().timeIndex() > 0));
+    printActiveParts();
+}
+
+
+void Foam::ekijoka::demCoupling::locate(const bool atStart)
+{
+    const label me = Pstream::myProcNo();
+    const label nobody = Pstream::nProcs();
+    labelList owner(cloud_.size(), nobody);
+    forAll(cloud_.id, i)
+    {
+        if (mesh_.findCell(cloud_.position[i]) >= 0) owner[i] = me;
+    }
+    // A centre on a processor face may be found by two ranks: lowest wins
+    Pstream::listCombineGather(owner, minEqOp<label>());
+    Pstream::listCombineScatter(owner);
+
+    owned_.setSize(owner.size());
+    forAll(owner, i)
+    {
+        owned_[i] = (owner[i] == me);
+        if (owner[i] == nobody)
+        {
+            const boundBox bb(mesh_.points(), true);
+            const string where =
+                "particle " + Foam::name(cloud_.id[i]) + " at "
+              + Foam::name(cloud_.position[i]) + " is outside the mesh "
+              + Foam::name(bb.min()) + " - " + Foam::name(bb.max());
+            if (atStart)
+            {
+                inputError
+                (
+                    dem_->deck(), "create_atoms", where,
+                    "place every particle inside the fluid mesh (or enlarge the mesh)"
+                );
+            }
+            inputError
+            (
+                dem_->deck(), "", where + " at t = " + Foam::name(mesh_.time().value()),
+                "keep particles inside the mesh (walls in the deck at the mesh boundary)"
+            );
+        }
+    }
+}
+
+
+void Foam::ekijoka::demCoupling::printActiveParts() const
+{
+    Info<< "ekijoka: active parts: fluid interFoam (VoF)"
+        << ", DEM LIGGGHTS (" << dem_->deck().name() << ", "
+        << cloud_.size() << " particles, dt " << demTimeStep_ << " s)"
+        << ", exchange " << exchange_->type()
+        << " every " << couplingInterval_ << " CFD step(s)"
+        << ", loads ";
+    if (load_.valid()) load_->print(Info);
+    else Info<< "none";
+    Info<< ", IB off" << endl;
+}
+
+
+void Foam::ekijoka::demCoupling::checkDeltaT(const Time& runTime) const
+{
+    if (!active_) return;
+    const bool adjust =
+        runTime.controlDict().getOrDefault<Switch>("adjustTimeStep", false);
+    if (adjust) return;
+    const scalar dt = runTime.deltaTValue();
+    const scalar n = dt/demTimeStep_;
+    if (n < 0.5 || mag(n - std::round(n)) > 1e-6*n)
+    {
+        const scalar fixed = max(1.0, std::round(n))*demTimeStep_;
+        inputError
+        (
+            "system/controlDict", "deltaT",
+            "deltaT " + Foam::name(dt) + " is not a whole multiple of the DEM "
+            "time step " + Foam::name(demTimeStep_) + " (timestep in "
+          + dem_->deck().name() + ")",
+            "set deltaT " + Foam::name(fixed) + " or change the deck's timestep"
+        );
+    }
+}
+
+
+void Foam::ekijoka::demCoupling::adjustDeltaT(Time& runTime) const
+{
+    if (!active_) return;
+    const scalar n = std::floor(runTime.deltaTValue()/demTimeStep_*(1 + 1e-12));
+    runTime.setDeltaT(max(1.0, n)*demTimeStep_, false);
+}
+
+
+void Foam::ekijoka::demCoupling::evolve(const Time& runTime)
+{
+    if (!active_) return;
+    uncoupledTime_ += runTime.deltaTValue();
+    if (runTime.timeIndex() % couplingInterval_ != 0) return;
+
+    const long nSteps = std::lround(uncoupledTime_/demTimeStep_);
+    uncoupledTime_ -= nSteps*demTimeStep_;
+    {
+        stepTimes::scope t(times_, stepTimes::exchange);
+        cloud_.clearLoads();
+        if (load_.valid()) load_->addTo(cloud_, owned_, g_);
+        exchange_->send(cloud_);
+    }
+    {
+        stepTimes::scope t(times_, stepTimes::dem);
+        dem_->run(nSteps);
+    }
+    {
+        stepTimes::scope t(times_, stepTimes::exchange);
+        exchange_->receive(cloud_);
+        locate(false);
+    }
+}
+
+
+void Foam::ekijoka::demCoupling::totalLoads
+(
+    vectorField& force,
+    vectorField& torque
+) const
+{
+    force = cloud_.force;
+    torque = cloud_.torque;
+    Pstream::listCombineGather(force, plusEqOp<vector>());
+    Pstream::listCombineGather(torque, plusEqOp<vector>());
+}
+
+
+void Foam::ekijoka::demCoupling::write(const Time& runTime)
+{
+    if (!active_ || !(runTime.writeTime() || runTime.timeIndex() == 0)) return;
+    vectorField force, torque;
+    totalLoads(force, torque);
+    if (Pstream::master())
+    {
+        writer_->write
+        (
+            runTime.value(), runTime.timeIndex(), cloud_, force, torque
+        );
+    }
+}
+
+
+void Foam::ekijoka::demCoupling::endStep()
+{
+    times_.printStep(Info);
+}
+
+
+void Foam::ekijoka::demCoupling::end()
+{
+    times_.printTotals(Info);
+}

@@ -1,0 +1,122 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::ekijoka::demCoupling
+
+Description
+    The coupling core held by the solver: reads constant/demProperties, opens
+    LIGGGHTS on the case's deck, keeps the particleCloud, and each coupling
+    step sends this rank's loads, advances the DEM and receives the new
+    particle state. Without constant/demProperties it is inactive and the
+    solver is plain interFoam.
+
+    The DEM time step comes from the deck. A fixed CFD step must be a whole
+    multiple of it; with adjustTimeStep the CFD step is rounded down to a
+    whole number of DEM steps. Loads lag by one coupling step (they are
+    computed from the state the DEM returned last).
+
+Usage
+    constant/demProperties:
+    \verbatim
+    deck                "DEM/in.liggghts";  // LIGGGHTS deck, relative to the case
+    couplingInterval    1;                  // CFD steps per coupling step
+    exchange            allToAll;           // optional, the default
+    prescribedLoad      { weightFactor 1; } // optional, see prescribedLoad.H
+    \endverbatim
+
+    | key              | meaning                           | type  | required | default  |
+    |------------------|-----------------------------------|-------|----------|----------|
+    | deck             | LIGGGHTS input deck               | file  | yes      |          |
+    | couplingInterval | CFD steps per coupling step       | label | no       | 1        |
+    | exchange         | particle exchange                 | word  | no       | allToAll |
+    | prescribedLoad   | fixed loads instead of flow loads | dict  | no       | none     |
+
+SourceFiles
+    demCoupling.C
+\*---------------------------------------------------------------------------*/
+
+#ifndef ekijoka_demCoupling_H
+#define ekijoka_demCoupling_H
+
+#include "fvMesh.H"
+#include "Time.H"
+#include "particleCloud.H"
+#include "liggghtsDriver.H"
+#include "particleExchange.H"
+#include "prescribedLoad.H"
+#include "particleWriter.H"
+#include "stepTimes.H"
+
+namespace Foam
+{
+namespace ekijoka
+{
+
+class demCoupling
+{
+    // Private data
+
+        const fvMesh& mesh_;
+        const vector g_;
+        const fileName dictFile_;
+        bool active_;
+        label couplingInterval_;
+        scalar demTimeStep_;
+        scalar uncoupledTime_;     //!< CFD time not yet run by the DEM
+
+        particleCloud cloud_;
+        boolList owned_;           //!< centre in this rank's mesh
+
+        autoPtr<liggghtsDriver> dem_;
+        autoPtr<particleExchange> exchange_;
+        autoPtr<prescribedLoad> load_;
+        autoPtr<particleWriter> writer_;
+        stepTimes times_;
+
+
+    // Private member functions
+
+        void read(const dictionary& dict);
+
+        //- Find each particle's owner rank; stop if one is outside the mesh
+        void locate(const bool atStart);
+
+        void printActiveParts() const;
+
+        //- Loads summed over ranks, for output
+        void totalLoads(vectorField& force, vectorField& torque) const;
+
+public:
+
+    demCoupling(const fvMesh& mesh, const vector& g);
+
+
+    // Member functions
+
+        bool active() const { return active_; }
+
+        const particleCloud& cloud() const { return cloud_; }
+
+        stepTimes& times() { return times_; }
+
+        //- Refuse a fixed CFD step that is not a whole number of DEM steps
+        void checkDeltaT(const Time& runTime) const;
+
+        //- Round an adjustable CFD step down to whole DEM steps
+        void adjustDeltaT(Time& runTime) const;
+
+        //- After ++runTime: couple if this is a coupling step
+        void evolve(const Time& runTime);
+
+        //- At write times: particle VTK and CSV
+        void write(const Time& runTime);
+
+        //- Print and reset the per-step time split
+        void endStep();
+
+        void end();
+};
+
+} // End namespace ekijoka
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,79 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::ekijoka::liggghtsDriver
+
+Description
+    LIGGGHTS opened in this process through its library interface (library.h)
+    on a duplicate of the solver's communicator, so that its messages never
+    mix with OpenFOAM's. Reads the user's deck, then advances the DEM with
+    "run N pre no post no" (the first run does the full set-up).
+
+    In a serial OpenFOAM run MPI is not initialised by OpenFOAM; LIGGGHTS
+    needs it, so the driver initialises (and finalises) it itself.
+
+SourceFiles
+    liggghtsDriver.C
+\*---------------------------------------------------------------------------*/
+
+#ifndef ekijoka_liggghtsDriver_H
+#define ekijoka_liggghtsDriver_H
+
+#include "fileName.H"
+#include <mpi.h>
+
+namespace Foam
+{
+namespace ekijoka
+{
+
+class liggghtsDriver
+{
+    // Private data
+
+        void* lmp_;
+        MPI_Comm comm_;
+        bool ownsMpi_;
+        bool setUp_;
+        fileName deck_;
+
+public:
+
+    //- Open LIGGGHTS and read the deck (already checked to be readable)
+    liggghtsDriver(const fileName& deck, const fileName& logFile);
+
+    liggghtsDriver(const liggghtsDriver&) = delete;
+    void operator=(const liggghtsDriver&) = delete;
+
+    ~liggghtsDriver();
+
+
+    // Member functions
+
+        //- The LIGGGHTS instance, for the exchange
+        void* handle() const { return lmp_; }
+
+        const fileName& deck() const { return deck_; }
+
+        //- The DEM time step set by the deck (timestep command)
+        double timeStep() const;
+
+        //- Number of particles
+        long nParticles() const;
+
+        //- Whether the deck defines fix couple/cfd and couple/cfd/force
+        bool hasCouplingFix() const;
+
+        //- Whether the deck has "atom_modify map array" (or hash)
+        bool hasAtomMap() const;
+
+        //- Run one LIGGGHTS command
+        void command(const std::string& line);
+
+        //- Advance the DEM by n steps (n = 0 only sets up)
+        void run(const long n);
+};
+
+} // End namespace ekijoka
+} // End namespace Foam
+
+#endif

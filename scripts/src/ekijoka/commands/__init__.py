@@ -1,0 +1,1 @@
+"""The ekijoka commands; each module has add_parser(subparsers) and run(args)."""
