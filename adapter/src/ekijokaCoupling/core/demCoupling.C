@@ -34,12 +34,21 @@ void Foam::ekijoka::demCoupling::read(const dictionary& dict)
 {
     checkKeys(dict, {"deck", "couplingInterval", "exchange", "prescribedLoad"}, dictFile_);
 
-    const fileName deckName = readRequired<fileName>
+    deckName_ = readRequired<fileName>
     (
         dict, "deck", dictFile_, "deck \"DEM/in.liggghts\";"
     );
+    const fileName& deckName = deckName_;
     const fileName caseDir = mesh_.time().globalPath();
     const fileName deck = deckName.isAbsolute() ? deckName : caseDir/deckName;
+    if (isDir(deck))
+    {
+        inputError
+        (
+            dictFile_, "deck", "\"" + deckName + "\" is a directory, not a deck",
+            "set deck to the LIGGGHTS input file itself"
+        );
+    }
     if (!isFile(deck))
     {
         inputError
@@ -142,13 +151,13 @@ void Foam::ekijoka::demCoupling::locate(const bool atStart)
             {
                 inputError
                 (
-                    dem_->deck(), "create_atoms", where,
+                    deckName_, "create_atoms", where,
                     "place every particle inside the fluid mesh (or enlarge the mesh)"
                 );
             }
             inputError
             (
-                dem_->deck(), "", where + " at t = " + Foam::name(mesh_.time().value()),
+                deckName_, "", where + " at t = " + Foam::name(mesh_.time().value()),
                 "keep particles inside the mesh (walls in the deck at the mesh boundary)"
             );
         }
@@ -186,7 +195,7 @@ void Foam::ekijoka::demCoupling::checkDeltaT(const Time& runTime) const
             "system/controlDict", "deltaT",
             "deltaT " + Foam::name(dt) + " is not a whole multiple of the DEM "
             "time step " + Foam::name(demTimeStep_) + " (timestep in "
-          + dem_->deck().name() + ")",
+          + deckName_ + ")",
             "set deltaT " + Foam::name(fixed) + " or change the deck's timestep"
         );
     }

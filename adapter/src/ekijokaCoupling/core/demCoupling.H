@@ -58,6 +58,7 @@ class demCoupling
         const fvMesh& mesh_;
         const vector g_;
         const fileName dictFile_;
+        fileName deckName_;        //!< as given in demProperties
         bool active_;
         label couplingInterval_;
         scalar demTimeStep_;

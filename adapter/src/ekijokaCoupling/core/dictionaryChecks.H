@@ -29,14 +29,14 @@ inline string keyPath(const dictionary& dict, const word& key)
 }
 
 
-//- What a value of type T looks like, for messages
+//- What a value of type T is, for messages (with its article)
 template<class T> inline const char* typeText();
-template<> inline const char* typeText<scalar>() { return "number"; }
-template<> inline const char* typeText<label>() { return "integer"; }
-template<> inline const char* typeText<vector>() { return "vector (x y z)"; }
-template<> inline const char* typeText<word>() { return "word"; }
-template<> inline const char* typeText<fileName>() { return "file name"; }
-template<> inline const char* typeText<Switch>() { return "switch (on/off)"; }
+template<> inline const char* typeText<scalar>() { return "a number"; }
+template<> inline const char* typeText<label>() { return "an integer"; }
+template<> inline const char* typeText<vector>() { return "a vector (x y z)"; }
+template<> inline const char* typeText<word>() { return "a word"; }
+template<> inline const char* typeText<fileName>() { return "a file name"; }
+template<> inline const char* typeText<Switch>() { return "a switch (on/off)"; }
 
 
 //- Refuse entries not in the allowed list (a misspelt key is never ignored)
@@ -81,9 +81,9 @@ T readValue(const dictionary& dict, const word& key, const fileName& file)
         inputError
         (
             file, keyPath(dict, key),
-            "cannot read the value as a " + string(typeText<T>())
+            "cannot read the value as " + string(typeText<T>())
           + " (" + string(err.message()).replaceAll("\n", " ") + ")",
-            "give a " + string(typeText<T>()) + " value"
+            "give " + string(typeText<T>())
         );
     }
 }

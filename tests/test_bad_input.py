@@ -1,0 +1,98 @@
+"""Bad input: one line naming the file, the key and the fix, and a non-zero exit."""
+import os
+
+import pytest
+
+from foamcase import DECK_FOOTER, BoxCase, deck_header, error_lines, run_solver
+
+GOOD_DECK = (deck_header((0, 0, 0), (0.1, 0.1, 0.1)) + "create_atoms 1 single 0.05 0.05 0.05 units box\n"
+             "set atom 1 diameter 0.01 density 2500\n" + DECK_FOOTER)
+GOOD_PROPS = 'deck "DEM/in.liggghts";\ncouplingInterval 1;\n'
+
+
+def expect_error(case, env, *words, nprocs=1):
+    proc = run_solver(case.root, env, nprocs=nprocs, check=False)
+    assert proc.returncode != 0, "the solver accepted bad input"
+    lines = error_lines(proc)
+    assert len(lines) == 1, f"expected one error line, got {lines}\n{proc.stdout[-2000:]}{proc.stderr[-2000:]}"
+    line = lines[0]
+    print(line)
+    assert "; fix: " in line
+    for w in words:
+        assert w in line, f"{w!r} missing from: {line}"
+    return line
+
+
+def case(tmp_path, **kw):
+    args = dict(deck=GOOD_DECK, dem_properties=GOOD_PROPS, end_time=2e-3)
+    args.update(kw)
+    return BoxCase(tmp_path / "bad", **args).write()
+
+
+def test_missing_deck(tmp_path, foam_env):
+    c = case(tmp_path, dem_properties='deck "DEM/in.nothere";\n')
+    expect_error(c, foam_env, "constant/demProperties", "deck", "in.nothere", "not found")
+
+
+def test_unreadable_deck(tmp_path, foam_env):
+    c = case(tmp_path)
+    deck = c.root / "DEM/in.liggghts"
+    if os.geteuid() == 0:
+        # root reads any file whatever its mode: a directory in its place is unreadable
+        deck.unlink()
+        deck.mkdir()
+        expect_error(c, foam_env, "constant/demProperties", "deck", "directory")
+    else:
+        deck.chmod(0)
+        expect_error(c, foam_env, "constant/demProperties", "deck", "cannot be read")
+
+
+def test_missing_key(tmp_path, foam_env):
+    c = case(tmp_path, dem_properties="couplingInterval 1;\n")
+    expect_error(c, foam_env, "constant/demProperties", "deck", "missing", 'deck "DEM/in.liggghts";')
+
+
+def test_misspelt_key(tmp_path, foam_env):
+    c = case(tmp_path, dem_properties=GOOD_PROPS + "couplingIntervall 2;\n")
+    expect_error(c, foam_env, "constant/demProperties", "couplingIntervall", "unknown key", "couplingInterval")
+
+
+def test_misspelt_key_in_subdictionary(tmp_path, foam_env):
+    c = case(tmp_path, dem_properties=GOOD_PROPS + "prescribedLoad { wieghtFactor 1; }\n")
+    expect_error(c, foam_env, "constant/demProperties", "prescribedLoad.wieghtFactor", "weightFactor")
+
+
+def test_wrong_type(tmp_path, foam_env):
+    c = case(tmp_path, dem_properties='deck "DEM/in.liggghts";\ncouplingInterval often;\n')
+    expect_error(c, foam_env, "constant/demProperties", "couplingInterval", "integer")
+
+
+def test_unknown_exchange(tmp_path, foam_env):
+    c = case(tmp_path, dem_properties=GOOD_PROPS + "exchange nearest;\n")
+    expect_error(c, foam_env, "constant/demProperties", "exchange", "nearest", "allToAll")
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_cfd_step_not_a_multiple_of_dem_step(tmp_path, foam_env, nprocs):
+    c = case(tmp_path, delta_t=1.5e-5, end_time=3e-5)
+    expect_error(c, foam_env, "system/controlDict", "deltaT", "1.5e-05", "1e-05", "set deltaT 2e-05",
+                 nprocs=nprocs)
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_particle_outside_the_mesh(tmp_path, foam_env, nprocs):
+    deck = GOOD_DECK.replace("0.1 units box\ncreate_box", "0.2 units box\ncreate_box").replace(
+        "single 0.05 0.05 0.05", "single 0.05 0.05 0.15")
+    c = case(tmp_path, deck=deck)
+    expect_error(c, foam_env, "in.liggghts", "particle 1", "outside the mesh", nprocs=nprocs)
+
+
+def test_deck_without_coupling_fix(tmp_path, foam_env):
+    c = case(tmp_path, deck=GOOD_DECK.replace("fix cfd all couple/cfd couple_every 1 mpi\n", "")
+             .replace("fix cfd2 all couple/cfd/force transfer_density yes\n", ""))
+    expect_error(c, foam_env, "in.liggghts", "couple/cfd", "add 'fix cfd all couple/cfd")
+
+
+def test_deck_without_atom_map(tmp_path, foam_env):
+    c = case(tmp_path, deck=GOOD_DECK.replace("atom_modify map array\n", ""))
+    expect_error(c, foam_env, "in.liggghts", "atom_modify", "map array")
