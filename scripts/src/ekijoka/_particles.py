@@ -67,5 +67,6 @@ def read_particles_vtk(path) -> dict:
         raise EkijokaError(f"{path}: not found")
     mesh = meshio.read(path)
     out = {"position": mesh.points}
-    out.update(mesh.point_data)
+    # meshio gives legacy-VTK scalars as (n, 1): make them (n,)
+    out.update({k: v[:, 0] if v.ndim == 2 and v.shape[1] == 1 else v for k, v in mesh.point_data.items()})
     return out

@@ -205,8 +205,17 @@ void Foam::ekijoka::demCoupling::checkDeltaT(const Time& runTime) const
 void Foam::ekijoka::demCoupling::adjustDeltaT(Time& runTime) const
 {
     if (!active_) return;
-    const scalar n = std::floor(runTime.deltaTValue()/demTimeStep_*(1 + 1e-12));
-    runTime.setDeltaT(max(1.0, n)*demTimeStep_, false);
+    // Not adjusted to hit write times exactly (that would break the whole
+    // number again): a write happens at the first step past its time. The
+    // write-time adjustment may have stretched the step past maxDeltaT:
+    // keep to maxDeltaT.
+    const scalar maxDeltaT =
+        runTime.controlDict().getOrDefault<scalar>("maxDeltaT", GREAT);
+    const scalar dt = min(runTime.deltaTValue(), maxDeltaT);
+    const scalar n = max(1.0, std::floor(dt/demTimeStep_*(1 + 1e-12)));
+    runTime.setDeltaT(n*demTimeStep_, false);
+    Info<< "ekijoka: deltaT = " << runTime.deltaTValue() << " ("
+        << label(n) << " DEM steps)" << endl;
 }
 
 
