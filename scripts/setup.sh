@@ -104,7 +104,8 @@ buildFoamTools() {
     fi
     local lib
     for lib in "${foamLibs[@]}"; do
-        [ -d "$foamSrc/src/$lib/lnInclude" ] || wmakeLnInclude -u "$foamSrc/src/$lib" >/dev/null
+        [ -d "$foamSrc/src/$lib/lnInclude" ] || wmakeLnInclude -u "$foamSrc/src/$lib" >/dev/null 2>&1 ||
+            die "wmakeLnInclude failed for src/$lib: is build/OpenFOAM-v1912 complete? (delete it and rerun)"
     done
 }
 

@@ -5,21 +5,10 @@ from pathlib import Path
 
 import numpy as np
 
+from ekijoka._foam import read_internal_field
 from foamcase import run
 
 TUTORIAL = "tutorials/multiphase/interFoam/laminar/damBreak/damBreak"
-
-
-def read_internal_scalar(path: Path) -> np.ndarray:
-    """internalField of an ASCII volScalarField written as a nonuniform list."""
-    text = path.read_text()
-    body = text.split("internalField", 1)[1]
-    n_start = body.index("<scalar>") + len("<scalar>")
-    count_text, rest = body[n_start:].split("(", 1)
-    n = int(count_text)
-    values = np.array(rest.split(")", 1)[0].split(), dtype=float)
-    assert values.size == n
-    return values
 
 
 def run_dambreak(src: Path, dest: Path, solver: str, env) -> np.ndarray:
@@ -34,7 +23,7 @@ def run_dambreak(src: Path, dest: Path, solver: str, env) -> np.ndarray:
     run(["blockMesh"], dest, env)
     run(["setFields"], dest, env)
     run([solver], dest, env)
-    return read_internal_scalar(dest / "0.1/alpha.water")
+    return read_internal_field(dest / "0.1/alpha.water")
 
 
 def test_dambreak_matches_stock_interfoam(tmp_path, foam_env):
@@ -43,7 +32,7 @@ def test_dambreak_matches_stock_interfoam(tmp_path, foam_env):
     ours = run_dambreak(src, tmp_path / "interIbDemFoam", "interIbDemFoam", foam_env)
     assert stock.size == ours.size == 2268
     # The water has moved by 0.1 s (a real comparison, not of two initial fields) ...
-    initial = read_internal_scalar(tmp_path / "interFoam/0/alpha.water")
+    initial = read_internal_field(tmp_path / "interFoam/0/alpha.water")
     assert np.abs(stock - initial).max() > 0.5
     # ... and both solvers agree far below the alpha solver tolerance (1e-8 in the
     # tutorial's fvSolution): same fragments, same flags as Debian's build.

@@ -3,9 +3,9 @@ import argparse
 import sys
 
 from ._errors import EkijokaError
-from .commands import clone, plot
+from .commands import clone, plot, snapshots
 
-COMMANDS = {"clone": clone, "plot": plot}
+COMMANDS = {"clone": clone, "plot": plot, "snapshots": snapshots}
 
 
 def main(argv=None):

@@ -199,6 +199,8 @@ void Foam::ekijoka::demCoupling::checkDeltaT(const Time& runTime) const
             "set deltaT " + Foam::name(fixed) + " or change the deck's timestep"
         );
     }
+    Info<< "ekijoka: " << couplingInterval_*std::lround(n)
+        << " DEM steps per coupling step" << endl;
 }
 
 
