@@ -1,0 +1,53 @@
+//- fvSolution advection { directionalSplitting; timeIntegration; }, unknown keys refused
+
+const dictionary& advectionDict = mesh.solutionDict().subOrEmptyDict("advection");
+{
+    const wordList validKeys({"directionalSplitting", "timeIntegration"});
+    for (const entry& e : advectionDict)
+    {
+        if (!validKeys.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(advectionDict)
+                << "advection: " << e.keyword() << ": unknown key; fix: check the"
+                << " spelling; valid keys are: " << validKeys << exit(FatalIOError);
+        }
+    }
+}
+
+const Switch directionalSplitting
+(
+    advectionDict.getOrDefault<Switch>("directionalSplitting", true)
+);
+const word timeIntegration
+(
+    advectionDict.getOrDefault<word>("timeIntegration", "Euler")
+);
+if (timeIntegration != "Euler" && timeIntegration != "RK3")
+{
+    FatalIOErrorInFunction(advectionDict)
+        << "advection: timeIntegration: unknown method '" << timeIntegration
+        << "'; fix: use one of: Euler RK3" << exit(FatalIOError);
+}
+
+// CUL integrates over deltaT itself: Runge-Kutta stages would apply it thrice
+bool culScheme = false;
+{
+    ITstream& divScheme = mesh.divScheme("div(phi,T)");
+    for (const token& tok : divScheme)
+    {
+        culScheme = culScheme || (tok.isWord() && tok.wordToken().starts_with("CUL"));
+    }
+    divScheme.rewind();
+}
+if (culScheme && timeIntegration != "Euler")
+{
+    FatalIOErrorInFunction(advectionDict)
+        << "advection: timeIntegration: " << timeIntegration << " with the CUL"
+        << " scheme (div(phi,T)); fix: use Euler, CUL already integrates over deltaT"
+        << exit(FatalIOError);
+}
+
+Info<< "culAdvectionFoam: directionalSplitting " << directionalSplitting
+    << ", timeIntegration " << timeIntegration
+    << ", div(phi,T) " << mesh.divScheme("div(phi,T)") << nl << endl;
+mesh.divScheme("div(phi,T)").rewind();
