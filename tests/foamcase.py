@@ -97,7 +97,7 @@ interpolationSchemes { default linear; }
 snGradSchemes { default corrected; }
 """)
         foam_file(r / "system/fvSolution", """solvers {
- "alpha.water.*" { nAlphaCorr 1; nAlphaSubCycles 1; cAlpha 1; MULESCorr yes; nLimiterIter 3;
+ "alpha.water.*" { nAlphaCorr 1; nAlphaSubCycles 1; cAlpha 1; MULESCorr no; nLimiterIter 3;
    solver smoothSolver; smoother symGaussSeidel; tolerance 1e-8; relTol 0; }
  "pcorr.*" { solver PCG; preconditioner DIC; tolerance 1e-8; relTol 0; }
  p_rgh { solver PCG; preconditioner DIC; tolerance 1e-9; relTol 0; }

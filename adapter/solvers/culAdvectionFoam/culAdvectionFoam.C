@@ -38,6 +38,7 @@ Description
 
     Per step, postProcessing/advection.dat gets time, min, max, L2 norm
     sqrt(sum T^2 V / sum V) and integral sum T V (17 digits, whole mesh).
+    The log ends with the wall time of the time loop alone (no start-up).
 
 Usage
     Fields 0/T and 0/U (0/phi is used if present). In system/fvSchemes
@@ -61,6 +62,7 @@ Usage
 
 #include "fvCFD.H"
 #include "OFstream.H"
+#include "clockTime.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -81,6 +83,7 @@ int main(int argc, char *argv[])
     #include "createNorms.H"
 
     Info<< "\nStarting time loop\n" << endl;
+    const clockTime loopClock;
 
     while (runTime.loop())
     {
@@ -90,6 +93,9 @@ int main(int argc, char *argv[])
         runTime.write();
     }
 
+    // The cost of the advection alone, without start-up (for benchmarks)
+    Info<< "culAdvectionFoam: time loop wall time " << loopClock.elapsedTime()
+        << " s for " << runTime.timeIndex() << " steps" << endl;
     runTime.printExecutionTime(Info);
 
     Info<< "End\n" << endl;

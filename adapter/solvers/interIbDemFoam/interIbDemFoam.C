@@ -6,13 +6,15 @@ Description
     interFoam (two incompressible immiscible fluids, VoF) with resolved
     particles computed by LIGGGHTS in the same MPI job.
 
-    Only the coupling is added here; every physics fragment (createFields.H,
-    alphaEqn, UEqn.H, pEqn.H) is interFoam's own from the v1912 source,
-    found through the include path. Without constant/demProperties the
-    solver is interFoam step for step.
+    Only the coupling is added here. The physics fragments (createFields.H,
+    alphaEqn, UEqn.H) are interFoam's own from the v1912 source, found
+    through the include path; pEqn.H is shadowed to add the direct forcing
+    of the immersed boundary. Without constant/demProperties the solver is
+    interFoam step for step.
 
     Each time step: set the step (whole DEM steps) -> couple (send loads, run
-    the DEM, receive particles) -> PIMPLE loop -> write fluid and particles.
+    the DEM, receive particles) -> locate the particles' cells (IB) -> PIMPLE
+    loop with direct forcing -> particle loads (IB) -> write.
 
 Usage
     interIbDemFoam [-parallel]; the case has constant/demProperties naming a
@@ -89,12 +91,22 @@ int main(int argc, char *argv[])
 
         coupling.evolve(runTime);
 
+        if (ib.active())
         {
-            ekijoka::stepTimes::scope fluidTime
-            (
-                coupling.times(), ekijoka::stepTimes::fluid
-            );
+            ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::ib);
+            ib.update(rho, U);
+        }
+
+        {
+            ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::fluid);
             #include "pimpleLoop.H"
+        }
+
+        if (ib.active())
+        {
+            ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::ib);
+            ib.computeLoads(rho, U, p, mixture.mu()(), g.value());
+            Info<< "ekijoka: IB slip " << ib.slip(U) << " m/s" << endl;
         }
 
         runTime.write();

@@ -13,7 +13,8 @@ Foam::ekijoka::demCoupling::demCoupling(const fvMesh& mesh, const vector& g)
     active_(false),
     couplingInterval_(1),
     demTimeStep_(0),
-    uncoupledTime_(0)
+    uncoupledTime_(0),
+    ib_(nullptr)
 {
     IOobject io
     (
@@ -32,7 +33,12 @@ Foam::ekijoka::demCoupling::demCoupling(const fvMesh& mesh, const vector& g)
 
 void Foam::ekijoka::demCoupling::read(const dictionary& dict)
 {
-    checkKeys(dict, {"deck", "couplingInterval", "exchange", "prescribedLoad"}, dictFile_);
+    checkKeys
+    (
+        dict,
+        {"deck", "couplingInterval", "exchange", "prescribedLoad", "immersedBoundary"},
+        dictFile_
+    );
 
     deckName_ = readRequired<fileName>
     (
@@ -88,6 +94,19 @@ void Foam::ekijoka::demCoupling::read(const dictionary& dict)
             );
         }
         load_.reset(new prescribedLoad(dict.subDict("prescribedLoad"), dictFile_));
+    }
+
+    if (dict.found("immersedBoundary"))
+    {
+        if (!dict.isDict("immersedBoundary"))
+        {
+            inputError
+            (
+                dictFile_, "immersedBoundary", "must be a dictionary",
+                "write immersedBoundary { force momentumExchange; }"
+            );
+        }
+        ibDict_.reset(new dictionary(dict.subDict("immersedBoundary")));
     }
 
     dem_.reset(new liggghtsDriver(deck, caseDir/"log.liggghts"));
@@ -175,7 +194,7 @@ void Foam::ekijoka::demCoupling::printActiveParts() const
         << ", loads ";
     if (load_.valid()) load_->print(Info);
     else Info<< "none";
-    Info<< ", IB off" << endl;
+    Info<< ", IB " << (ibDict_.valid() ? "on" : "off") << endl;
 }
 
 
@@ -233,6 +252,7 @@ void Foam::ekijoka::demCoupling::evolve(const Time& runTime)
         stepTimes::scope t(times_, stepTimes::exchange);
         cloud_.clearLoads();
         if (load_.valid()) load_->addTo(cloud_, owned_, g_);
+        if (ib_) ib_->addLoads(cloud_);
         exchange_->send(cloud_);
     }
     {

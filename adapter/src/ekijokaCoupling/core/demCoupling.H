@@ -21,6 +21,7 @@ Usage
     couplingInterval    1;                  // CFD steps per coupling step
     exchange            allToAll;           // optional, the default
     prescribedLoad      { weightFactor 1; } // optional, see prescribedLoad.H
+    immersedBoundary    { }                 // optional, see immersedBoundary.H
     \endverbatim
 
     | key              | meaning                           | type  | required | default  |
@@ -29,6 +30,7 @@ Usage
     | couplingInterval | CFD steps per coupling step       | label | no       | 1        |
     | exchange         | particle exchange                 | word  | no       | allToAll |
     | prescribedLoad   | fixed loads instead of flow loads | dict  | no       | none     |
+    | immersedBoundary | resolved particles in the flow    | dict  | no       | IB off   |
 
 SourceFiles
     demCoupling.C
@@ -45,6 +47,7 @@ SourceFiles
 #include "prescribedLoad.H"
 #include "particleWriter.H"
 #include "stepTimes.H"
+#include "immersedBoundary.H"
 
 namespace Foam
 {
@@ -71,6 +74,8 @@ class demCoupling
         autoPtr<particleExchange> exchange_;
         autoPtr<prescribedLoad> load_;
         autoPtr<particleWriter> writer_;
+        autoPtr<dictionary> ibDict_;
+        immersedBoundary* ib_;
         stepTimes times_;
 
 
@@ -98,6 +103,14 @@ public:
         const particleCloud& cloud() const { return cloud_; }
 
         stepTimes& times() { return times_; }
+
+        //- The immersedBoundary sub-dictionary, or nullptr (IB off)
+        const dictionary* ibDict() const { return ibDict_.get(); }
+
+        const fileName& dictFile() const { return dictFile_; }
+
+        //- The IB whose loads go to the particles at each coupling step
+        void attach(immersedBoundary& ib) { ib_ = &ib; }
 
         //- Refuse a fixed CFD step that is not a whole number of DEM steps
         void checkDeltaT(const Time& runTime) const;

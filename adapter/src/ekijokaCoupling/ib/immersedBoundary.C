@@ -1,0 +1,397 @@
+#include "immersedBoundary.H"
+#include "dictionaryChecks.H"
+#include "interpolationCellPoint.H"
+#include "fvcGrad.H"
+#include "treeBoundBox.H"
+#include "indexedOctree.H"
+#include "treeDataCell.H"
+
+namespace
+{
+
+Foam::volVectorField::Internal& internal(Foam::volVectorField& f)
+{
+    return f.ref();
+}
+
+} // End anonymous namespace
+
+
+Foam::ekijoka::immersedBoundary::immersedBoundary
+(
+    const fvMesh& mesh,
+    const particleCloud& cloud,
+    const dictionary* dict,
+    const fileName& dictFile
+)
+:
+    mesh_(mesh),
+    cloud_(cloud),
+    active_(dict != nullptr),
+    method_(forceMethod::momentumExchange),
+    band_(1),
+    probe_(1.5),
+    width_(1),
+    h_(0),
+    emptyDir_(-1),
+    f_
+    (
+        IOobject
+        (
+            "fIb", mesh.time().timeName(), mesh, IOobject::NO_READ,
+            active_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+        ),
+        mesh, dimensionedVector(dimForce/dimVolume, Zero)
+    ),
+    phiS_
+    (
+        IOobject
+        (
+            "phiS", mesh.time().timeName(), mesh, IOobject::NO_READ,
+            active_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+        ),
+        mesh, dimensionedScalar(dimless, Zero)
+    ),
+    Utarget_
+    (
+        IOobject("Utarget", mesh.time().timeName(), mesh),
+        mesh, dimensionedVector(dimVelocity, Zero)
+    ),
+    nearest_(active_ ? mesh.nCells() : 0, -1),
+    dist_(active_ ? mesh.nCells() : 0, GREAT),
+    impulseTime_(0)
+{
+    if (!active_) return;
+
+    const dictionary& d = *dict;
+    checkKeys(d, {"force", "forcingBand", "probeDistance", "solidWidth"}, dictFile);
+    const word method = readOptional<word>(d, "force", "momentumExchange", dictFile);
+    if (method == "surfaceTraction") method_ = forceMethod::surfaceTraction;
+    else if (method != "momentumExchange")
+    {
+        inputError
+        (
+            dictFile, "immersedBoundary.force", "unknown force method '" + method + "'",
+            "use one of: momentumExchange surfaceTraction"
+        );
+    }
+    band_ = readOptional<scalar>(d, "forcingBand", 1.0, dictFile);
+    probe_ = readOptional<scalar>(d, "probeDistance", 1.5, dictFile);
+    width_ = readOptional<scalar>(d, "solidWidth", 1.0, dictFile);
+    if (probe_ <= band_)
+    {
+        inputError
+        (
+            dictFile, "immersedBoundary.probeDistance",
+            "the probe (" + Foam::name(probe_) + " cells) must lie outside the "
+            "forcing band (" + Foam::name(band_) + " cells)",
+            "set probeDistance larger than forcingBand, e.g. forcingBand 1; probeDistance 1.5;"
+        );
+    }
+
+    // Cell size: uniform meshes are assumed (blockMesh); in 2D the volume is
+    // an area times the mesh's thickness.
+    const scalar meanV = gSum(mesh.V())/returnReduce(mesh.nCells(), sumOp<label>());
+    if (mesh.nGeometricD() == 2)
+    {
+        for (direction i = 0; i < 3; ++i)
+        {
+            if (mesh.geometricD()[i] < 0) emptyDir_ = i;
+        }
+        const boundBox& bb = mesh.bounds();
+        h_ = Foam::sqrt(meanV/(bb.max()[emptyDir_] - bb.min()[emptyDir_]));
+    }
+    else
+    {
+        h_ = Foam::cbrt(meanV);
+    }
+
+    Info<< "ekijoka: immersed boundary: force " << method
+        << ", forcing band " << band_ << ", probe " << probe_
+        << ", phiS width " << width_ << " cells (h = " << h_ << " m)"
+        << (emptyDir_ >= 0 ? ", 2D: particles are disks of the mesh thickness" : "")
+        << endl;
+}
+
+
+Foam::vector Foam::ekijoka::immersedBoundary::relative(const vector& r) const
+{
+    vector out(r);
+    if (emptyDir_ >= 0) out[emptyDir_] = 0;
+    return out;
+}
+
+
+Foam::scalar Foam::ekijoka::immersedBoundary::rampCentre(const scalar R) const
+{
+    // A ramp of half-width w centred on radius rho holds the volume of a
+    // sphere of radius rho^3 + rho w^2 (a disk: rho^2 + w^2/3): centre it where
+    // that equals the particle's volume, so that sum(phiS V) = V_p and the
+    // buoyancy in the momentum-exchange load is right at any resolution.
+    const scalar w = width_*h_;
+    if (emptyDir_ >= 0)
+    {
+        return Foam::sqrt(max(sqr(R) - sqr(w)/3, sqr(0.1*R)));
+    }
+    scalar rho = R;
+    for (int i = 0; i < 50; ++i)
+    {
+        const scalar res = pow3(rho) + rho*sqr(w) - pow3(R);
+        rho -= res/(3*sqr(rho) + sqr(w));
+    }
+    return rho;
+}
+
+
+Foam::scalar Foam::ekijoka::immersedBoundary::solidFraction
+(
+    const scalar d,
+    const scalar R
+) const
+{
+    const scalar shifted = d + R - rampCentre(R);
+    return min(max(0.5*(1 - shifted/(width_*h_)), 0.0), 1.0);
+}
+
+
+void Foam::ekijoka::immersedBoundary::locateCells()
+{
+    for (const label c : cells_)
+    {
+        nearest_[c] = -1;
+        dist_[c] = GREAT;
+        phiS_[c] = 0;
+    }
+    cells_.clear();
+
+    const vectorField& C = mesh_.C();
+    const scalar reach = (max(max(band_, width_), probe_) + 1)*h_;
+    const boundBox& meshBb = mesh_.bounds();
+
+    forAll(cloud_.id, p)
+    {
+        const point& xp = cloud_.position[p];
+        const scalar R = cloud_.radius[p];
+        const vector half(R + reach, R + reach, R + reach);
+        treeBoundBox bb(xp - half, xp + half);
+        if (emptyDir_ >= 0)
+        {
+            bb.min()[emptyDir_] = meshBb.min()[emptyDir_] - h_;
+            bb.max()[emptyDir_] = meshBb.max()[emptyDir_] + h_;
+        }
+        for (const label c : mesh_.cellTree().findBox(bb))
+        {
+            const scalar d = mag(relative(C[c] - xp)) - R;
+            if (d < reach && d < dist_[c])
+            {
+                if (nearest_[c] < 0) cells_.append(c);
+                nearest_[c] = p;
+                dist_[c] = d;
+            }
+        }
+    }
+
+    // Forcing stops where a cell has left every forcing band
+    for (const label c : forcing_)
+    {
+        if (nearest_[c] < 0 || dist_[c] >= band_*h_) f_[c] = Zero;
+    }
+    forcing_.clear();
+    probeCell_.clear();
+    probePoint_.clear();
+
+    for (const label c : cells_)
+    {
+        const scalar d = dist_[c];
+        phiS_[c] = solidFraction(d, cloud_.radius[nearest_[c]]);
+        if (d < band_*h_)
+        {
+            forcing_.append(c);
+            const label p = nearest_[c];
+            const vector r = relative(C[c] - cloud_.position[p]);
+            const vector n = r/max(mag(r), VSMALL);
+            // probe at distance l from the surface, along the normal through c
+            const point xProbe = C[c] + (probe_*h_ - d)*n;
+            probePoint_.append(xProbe);
+            probeCell_.append(d > 0 ? mesh_.findCell(xProbe) : -1);
+        }
+    }
+    phiS_.correctBoundaryConditions();
+}
+
+
+void Foam::ekijoka::immersedBoundary::innerMomentum
+(
+    const volScalarField& rho,
+    const volVectorField& U,
+    vectorField& P,
+    vectorField& L
+) const
+{
+    P.setSize(cloud_.size());
+    L.setSize(cloud_.size());
+    P = Zero;
+    L = Zero;
+    const vectorField& C = mesh_.C();
+    const scalarField& V = mesh_.V();
+    for (const label c : cells_)
+    {
+        const label p = nearest_[c];
+        const vector m = phiS_[c]*rho[c]*U[c]*V[c];
+        P[p] += m;
+        L[p] += relative(C[c] - cloud_.position[p]) ^ m;
+    }
+}
+
+
+void Foam::ekijoka::immersedBoundary::update
+(
+    const volScalarField& rho,
+    const volVectorField& U
+)
+{
+    if (!active_) return;
+    locateCells();
+    if (ids_ != cloud_.id)
+    {
+        // New (or first) set of particles: start the load averages afresh
+        ids_ = cloud_.id;
+        impulse_.setSize(cloud_.size());
+        angImpulse_.setSize(cloud_.size());
+        impulse_ = Zero;
+        angImpulse_ = Zero;
+        impulseTime_ = 0;
+        innerMomentum(rho, U, momentum0_, angMomentum0_);
+    }
+}
+
+
+Foam::tmp<Foam::volVectorField>
+Foam::ekijoka::immersedBoundary::withForcing(const tmp<volVectorField>& H) const
+{
+    if (!active_) return H;
+    return H + f_;
+}
+
+
+void Foam::ekijoka::immersedBoundary::computeTargets(const volVectorField& U)
+{
+    const vectorField& C = mesh_.C();
+    interpolationCellPoint<vector> interp(U);
+    forAll(forcing_, i)
+    {
+        const label c = forcing_[i];
+        const label p = nearest_[c];
+        const vector& vp = cloud_.velocity[p];
+        const vector& w = cloud_.omega[p];
+        const vector r = relative(C[c] - cloud_.position[p]);
+        const scalar d = dist_[c];
+        if (d <= 0)
+        {
+            Utarget_[c] = vp + (w ^ r);
+            continue;
+        }
+        const vector n = r/mag(r);
+        const vector us = vp + (w ^ (cloud_.radius[p]*n));
+        // Probe on another rank: keep the surface velocity (a staircase
+        // boundary in this cell only)
+        const vector uProbe = probeCell_[i] >= 0
+            ? interp.interpolate(probePoint_[i], probeCell_[i]) : us;
+        Utarget_[c] = us + (d/(probe_*h_))*(uProbe - us);
+    }
+}
+
+
+void Foam::ekijoka::immersedBoundary::correct
+(
+    volVectorField& U,
+    const volScalarField& rAU,
+    const bool final
+)
+{
+    if (!active_) return;
+    computeTargets(U);
+    for (const label c : forcing_)
+    {
+        const vector du = Utarget_[c] - U[c];
+        f_[c] += du/rAU[c];
+        if (final) U[c] = Utarget_[c];
+    }
+    if (final) U.correctBoundaryConditions();
+}
+
+
+Foam::scalar Foam::ekijoka::immersedBoundary::slip(const volVectorField& U) const
+{
+    scalar s = 0;
+    for (const label c : forcing_) s = max(s, mag(U[c] - Utarget_[c]));
+    return returnReduce(s, maxOp<scalar>());
+}
+
+
+void Foam::ekijoka::immersedBoundary::computeLoads
+(
+    const volScalarField& rho,
+    const volVectorField& U,
+    const volScalarField& p,
+    const volScalarField& mu,
+    const vector& g
+)
+{
+    if (!active_) return;
+    const scalar dt = mesh_.time().deltaTValue();
+    const vectorField& C = mesh_.C();
+    const scalarField& V = mesh_.V();
+    const label n = cloud_.size();
+    vectorField F(n, Zero), T(n, Zero);
+
+    if (method_ == forceMethod::momentumExchange)
+    {
+        vectorField P, L;
+        innerMomentum(rho, U, P, L);
+        for (const label c : cells_)
+        {
+            const label k = nearest_[c];
+            const vector r = relative(C[c] - cloud_.position[k]);
+            const vector fc = -f_[c]*V[c] - phiS_[c]*rho[c]*V[c]*g;
+            F[k] += fc;
+            T[k] += r ^ fc;
+        }
+        F += (P - momentum0_)/dt;
+        T += (L - angMomentum0_)/dt;
+        momentum0_ = P;
+        angMomentum0_ = L;
+    }
+    else
+    {
+        const volTensorField gradU(fvc::grad(U));
+        const scalar w = width_*h_;
+        for (const label c : cells_)
+        {
+            const label k = nearest_[c];
+            const scalar R = cloud_.radius[k];
+            if (mag(dist_[c] + R - rampCentre(R)) >= w) continue;
+            const vector r = relative(C[c] - cloud_.position[k]);
+            const vector gradPhiS = -r/(2*w*mag(r));
+            const tensor sigma =
+                -p[c]*tensor::I + mu[c]*(gradU[c] + gradU[c].T());
+            const vector fc = -(sigma & gradPhiS)*V[c];
+            F[k] += fc;
+            T[k] += r ^ fc;
+        }
+    }
+    impulse_ += F*dt;
+    angImpulse_ += T*dt;
+    impulseTime_ += dt;
+}
+
+
+void Foam::ekijoka::immersedBoundary::addLoads(particleCloud& cloud)
+{
+    if (!active_ || impulseTime_ <= 0 || ids_ != cloud.id) return;
+    cloud.force += impulse_/impulseTime_;
+    cloud.torque += angImpulse_/impulseTime_;
+    impulse_ = Zero;
+    angImpulse_ = Zero;
+    impulseTime_ = 0;
+}

@@ -1,0 +1,170 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::ekijoka::immersedBoundary
+
+Description
+    Direct-forcing immersed boundary for the resolved particles (Mohd-Yusof
+    1997; the seed's normal-line interpolation), the solid density function
+    and the hydrodynamic load on each particle.
+
+    Cells near particle p (a search bounded by the particle's box, through
+    the mesh's cell octree) get the signed distance d = |x - x_p| - R to the
+    nearest surface. Forcing cells are those with d < band:
+      - d <= 0: the target is the rigid velocity u_p + omega x r;
+      - 0 < d < band: the target lies on the line from the surface point
+        x_s = x_p + R n (velocity u_s) to a probe x_s + l n in the fluid:
+        u_t = u_s + (d/l)(u(x_probe) - u_s), one formula on both sides.
+    The force density f (N/m^3) enters HbyA in the pressure equation, so the
+    projected velocity sees it; after each pressure corrector the forcing is
+    corrected by (u_t - u)/rAU (multi-direct forcing), and on the last
+    corrector U is set to the target in the forcing cells.
+
+    The solid density function phiS varies linearly over a width w on both
+    sides of the surface, centred a little inside it so that it holds the
+    particle's volume exactly (see rampCentre). It weights the
+    fluid momentum inside the particle in the momentum-exchange load
+    (Kempe & Froehlich 2012), which keeps light particles stable:
+
+        F = -sum f V + d/dt sum phiS rho u V - sum phiS rho g V
+        T = the same with r x
+
+    (momentumExchange, the default), or the seed's smoothed-surface traction
+        F = -sum (sigma . grad phiS) V,  sigma = -p I + mu (grad u + grad u^T)
+    with the full pressure p (surfaceTraction). Each rank sums over its own
+    cells only; the exchange adds the shares of all ranks. The load is
+    averaged over the CFD steps of a coupling interval.
+
+    2D meshes (one cell thick, empty front and back): distances are taken
+    in the plane, so a particle is a disk (a cylinder of the mesh's
+    thickness) for the fluid.
+
+Usage
+    In constant/demProperties:
+    \verbatim
+    immersedBoundary
+    {
+        force           momentumExchange;   // or surfaceTraction
+        forcingBand     1;      // forcing cells reach d < band (cells)
+        probeDistance   1.5;    // l, from the surface (cells)
+        solidWidth      1;      // w of phiS on each side (cells)
+    }
+    \endverbatim
+
+    | key           | meaning                               | default |
+    |---------------|---------------------------------------|---------|
+    | force         | momentumExchange or surfaceTraction   | momentumExchange |
+    | forcingBand   | outer edge of the forcing band [cells]| 1       |
+    | probeDistance | probe distance from surface [cells]   | 1.5     |
+    | solidWidth    | half-width of phiS [cells]            | 1       |
+
+SourceFiles
+    immersedBoundary.C
+\*---------------------------------------------------------------------------*/
+
+#ifndef ekijoka_immersedBoundary_H
+#define ekijoka_immersedBoundary_H
+
+#include "volFields.H"
+#include "particleCloud.H"
+
+namespace Foam
+{
+namespace ekijoka
+{
+
+class immersedBoundary
+{
+public:
+
+    enum class forceMethod { momentumExchange, surfaceTraction };
+
+private:
+
+    // Private data
+
+        const fvMesh& mesh_;
+        const particleCloud& cloud_;
+        bool active_;
+        forceMethod method_;
+        scalar band_, probe_, width_;   //!< in cells
+        scalar h_;                      //!< cell size [m]
+        label emptyDir_;                //!< -1 in 3D
+
+        volVectorField f_;              //!< forcing density [N/m^3]
+        volScalarField phiS_;           //!< solid density function
+        volVectorField Utarget_;
+
+        // Near-particle cells of this rank
+        DynamicList<label> cells_;      //!< cells within reach of a particle
+        labelList nearest_;             //!< per mesh cell: particle, or -1
+        scalarField dist_;              //!< per mesh cell: signed distance
+        DynamicList<label> forcing_;    //!< cells with d < band
+        DynamicList<label> probeCell_;  //!< per forcing cell (-1: off-rank)
+        DynamicList<point> probePoint_;
+
+        // Per particle (this rank's share)
+        vectorField momentum0_, angMomentum0_;
+        vectorField impulse_, angImpulse_;
+        scalar impulseTime_;
+        labelList ids_;                 //!< cloud ids the arrays belong to
+
+
+    // Private member functions
+
+        vector relative(const vector& r) const;
+
+        //- Radius at which phiS = 1/2, so that phiS holds the particle volume
+        scalar rampCentre(const scalar R) const;
+
+        //- phiS at signed distance d from the surface of a particle of radius R
+        scalar solidFraction(const scalar d, const scalar R) const;
+        void locateCells();
+        void innerMomentum(const volScalarField& rho, const volVectorField& U,
+            vectorField& P, vectorField& L) const;
+        void computeTargets(const volVectorField& U);
+
+public:
+
+    immersedBoundary
+    (
+        const fvMesh& mesh,
+        const particleCloud& cloud,
+        const dictionary* dict,
+        const fileName& dictFile
+    );
+
+
+    // Member functions
+
+        bool active() const { return active_; }
+
+        //- The particles moved: find their cells, phiS and forcing cells
+        void update(const volScalarField& rho, const volVectorField& U);
+
+        //- H (of UEqn) plus the forcing density, for HbyA
+        tmp<volVectorField> withForcing(const tmp<volVectorField>& H) const;
+
+        //- After a velocity correction: correct the forcing toward the target
+        void correct(volVectorField& U, const volScalarField& rAU, bool final);
+
+        //- After the PIMPLE loop: this step's load on each particle
+        void computeLoads
+        (
+            const volScalarField& rho,
+            const volVectorField& U,
+            const volScalarField& p,
+            const volScalarField& mu,
+            const vector& g
+        );
+
+        //- Add the mean load since the last call to the cloud's loads
+        void addLoads(particleCloud& cloud);
+
+        //- Largest |u - u_target| in the forcing cells (all ranks)
+        scalar slip(const volVectorField& U) const;
+};
+
+} // End namespace ekijoka
+} // End namespace Foam
+
+#endif
