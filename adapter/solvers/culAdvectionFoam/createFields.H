@@ -8,11 +8,16 @@ volScalarField T
 );
 
 Info<< "Reading field U\n" << endl;
-const volVectorField U
+volVectorField U
 (
     IOobject("U", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::NO_WRITE),
     mesh
 );
+
+// Coupled patch values as read may be stale (decomposePar writes processorCyclic
+// values from the owner side): take them from the neighbours before first use
+T.correctBoundaryConditions();
+U.correctBoundaryConditions();
 
 const surfaceScalarField phi
 (

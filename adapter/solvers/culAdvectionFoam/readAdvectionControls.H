@@ -49,5 +49,4 @@ if (culScheme && timeIntegration != "Euler")
 
 Info<< "culAdvectionFoam: directionalSplitting " << directionalSplitting
     << ", timeIntegration " << timeIntegration
-    << ", div(phi,T) " << mesh.divScheme("div(phi,T)") << nl << endl;
-mesh.divScheme("div(phi,T)").rewind();
+    << ", div(phi,T) " << mesh.divScheme("div(phi,T)").toString() << nl << endl;
