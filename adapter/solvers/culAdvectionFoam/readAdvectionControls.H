@@ -32,12 +32,26 @@ if (timeIntegration != "Euler" && timeIntegration != "RK3")
 // CUL integrates over deltaT itself: Runge-Kutta stages would apply it thrice
 bool culScheme = false;
 {
-    ITstream& divScheme = mesh.divScheme("div(phi,T)");
-    for (const token& tok : divScheme)
+    for (const token& tok : mesh.divScheme("div(phi,T)"))
     {
-        culScheme = culScheme || (tok.isWord() && tok.wordToken().starts_with("CUL"));
+        if (tok.isWord() && tok.wordToken().starts_with("CUL"))
+        {
+            culScheme = true;
+            // Say what to do before OpenFOAM's "Unknown discretisation type"
+            if
+            (
+                !surfaceInterpolationScheme<scalar>::MeshFluxConstructorTablePtr_
+              || !surfaceInterpolationScheme<scalar>::MeshFluxConstructorTablePtr_
+                    ->found(tok.wordToken())
+            )
+            {
+                FatalErrorInFunction
+                    << "system/fvSchemes: div(phi,T): scheme " << tok.wordToken()
+                    << " is not loaded; fix: add libs (\"libculSchemes.so\"); to"
+                    << " system/controlDict" << exit(FatalError);
+            }
+        }
     }
-    divScheme.rewind();
 }
 if (culScheme && timeIntegration != "Euler")
 {
