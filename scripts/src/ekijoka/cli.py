@@ -3,9 +3,10 @@ import argparse
 import sys
 
 from ._errors import EkijokaError
-from .commands import clone, plot, snapshots
+from .commands import bench_advection, clone, plot, snapshots
 
-COMMANDS = {"clone": clone, "plot": plot, "snapshots": snapshots}
+COMMANDS = {"clone": clone, "plot": plot, "snapshots": snapshots,
+            "bench-advection": bench_advection}
 
 
 def main(argv=None):
