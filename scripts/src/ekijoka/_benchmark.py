@@ -110,6 +110,7 @@ def plot(rows, outdir):
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import NullFormatter
 
     cases = sorted({r["case"] for r in rows})
     methods = list(dict.fromkeys(r["method"] for r in rows))
@@ -133,6 +134,7 @@ def plot(rows, outdir):
                               label=f"order {p}")
             ax.set(xlabel=xlabel, ylabel="L2 error after one period",
                    title=f"{case} smooth advection, Courant {COURANT} per direction")
+            ax.xaxis.set_minor_formatter(NullFormatter())  # minor labels overlap on short decades
             ax.grid(True, which="both", lw=0.3)
             ax.legend(fontsize=7)
         fig.tight_layout()
