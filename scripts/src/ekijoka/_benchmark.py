@@ -37,10 +37,13 @@ METHODS = (
 MESHES = {1: (32, 64, 128, 256, 512), 2: (32, 64, 128, 256)}
 COURANT = 0.5  # per direction; every method here is stable at it
 DT = 0.01
+SHORT_RUN = 1.0  # [s] time loops shorter than this are timed three times, the best kept
 
 
 def run_one(root, dims, n, method, env=None):
-    """One period on an n^dims mesh; returns (L2 error, steps, wall time of the time loop)."""
+    """One period on an n^dims mesh; returns (L2 error, steps, wall time of the time loop).
+    The wall time is culAdvectionFoam's own clock around its time loop (no start-up, no
+    mesh generation); it includes writing one line of norms per step."""
     h = 1.0 / n
     speed = COURANT * h / DT
     velocity = (speed, speed if dims > 1 else 0.0, 0.0)
@@ -53,6 +56,10 @@ def run_one(root, dims, n, method, env=None):
     case.write(T0)
     wall = case.run(env=env)
     error = float(np.sqrt(np.mean((case.result() - T0) ** 2)))
+    # short runs are at the mercy of the other jobs on a shared machine: best of three
+    for _ in range(2 if wall < SHORT_RUN else 0):
+        case.write(T0)
+        wall = min(wall, case.run(env=env))
     return error, steps, wall
 
 
