@@ -16,6 +16,6 @@ def test_one_step_equals_semi_lagrangian_cubic(tmp_path, foam_env, courant, sign
     T0 = np.random.default_rng(7).random(n)
     case = run_case(periodic_case(tmp_path / "case", (n,), (sign * courant,), steps=1), T0, foam_env)
     expected = lagrange_departure_update(T0, sign * courant)
-    # values are O(1); the two evaluations differ only by round-off (observed <= 1e-15),
+    # values are O(1); the two evaluations differ only by round-off (observed <= 3e-15),
     # 1e-12 is the acceptance bound
     np.testing.assert_allclose(case.result(), expected, rtol=0, atol=1e-12)
