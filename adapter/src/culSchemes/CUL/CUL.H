@@ -37,9 +37,9 @@ Description
     phi~ = (phi - phi_U)/(phi_D - phi_U), with the virtual far-upwind value
     phi_U = phi_D - 2 d & grad(phi)_C (exact in 1-D), the face value is
     clipped to [phi~_C, min(1, phi~_C/c)] where 0 < phi~_C < 1, and is the
-    upwind value elsewhere. A 1-D step of the explicit update then stays
-    within the values of the upwind neighbours. For non-scalar types each
-    component is limited on its own.
+    upwind value elsewhere, so the explicit 1-D update creates no new
+    extrema (tests: a step profile stays in [0, 1] to round-off, also in
+    2-D sweeps). For non-scalar types each component is limited on its own.
 
     On coupled patches (processor, cyclic) the neighbour cell's value and
     gradient come from patchNeighbourField(), so the face value is the same
