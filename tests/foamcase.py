@@ -65,6 +65,8 @@ class BoxCase:
     decomposition: tuple = (1, 1, 2)
     water: bool = True
     extra_control: str = ""
+    # PCG converges where GAMG stalls on a near-hydrostatic start; GAMG for big meshes
+    pressure_solver: str = "solver PCG; preconditioner DIC; tolerance 1e-9; relTol 0;"
     env: dict = field(default_factory=dict)
 
     def write(self):
@@ -100,13 +102,13 @@ snGradSchemes { default corrected; }
  "alpha.water.*" { nAlphaCorr 1; nAlphaSubCycles 1; cAlpha 1; MULESCorr no; nLimiterIter 3;
    solver smoothSolver; smoother symGaussSeidel; tolerance 1e-8; relTol 0; }
  "pcorr.*" { solver PCG; preconditioner DIC; tolerance 1e-8; relTol 0; }
- p_rgh { solver PCG; preconditioner DIC; tolerance 1e-9; relTol 0; }
- p_rghFinal { $p_rgh; }
+ p_rgh { %s }
+ p_rghFinal { $p_rgh; relTol 0; }
  U { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-9; relTol 0; }
 }
 PIMPLE { momentumPredictor no; nOuterCorrectors 1; nCorrectors 2; nNonOrthogonalCorrectors 0;
   pRefCell 0; pRefValue 0; }
-""")
+""" % self.pressure_solver)
         px, py, pz = self.decomposition
         foam_file(r / "system/decomposeParDict",
                   f"numberOfSubdomains {px*py*pz};\nmethod simple;\ncoeffs {{ n ({px} {py} {pz}); }}\n")

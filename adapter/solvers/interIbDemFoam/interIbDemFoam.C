@@ -106,7 +106,7 @@ int main(int argc, char *argv[])
         {
             ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::ib);
             ib.computeLoads(rho, U, p, mixture.mu()(), g.value());
-            Info<< "ekijoka: IB slip " << ib.slip(U) << " m/s" << endl;
+            Info<< "ekijoka: IB slip " << ib.slip() << " m/s" << endl;
         }
 
         runTime.write();

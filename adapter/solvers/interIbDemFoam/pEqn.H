@@ -12,10 +12,8 @@
     }
 
     surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU()));
-    volVectorField HbyA
-    (
-        constrainHbyA(rAU()*ib.withForcing(UEqn.H()), U, p_rgh)
-    );
+    volVectorField HbyA(constrainHbyA(rAU()*UEqn.H(), U, p_rgh));
+    ib.addForcing(HbyA, rAU());
     surfaceScalarField phiHbyA
     (
         "phiHbyA",

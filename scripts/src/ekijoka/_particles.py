@@ -31,7 +31,8 @@ class ParticleHistory:
         """The rows of one particle, in time order."""
         rows = self.columns["id"] == pid
         if not rows.any():
-            raise EkijokaError(f"particle {pid} is not in the output (ids {self.ids.min()}-{self.ids.max()})")
+            known = f"ids {self.ids.min()}-{self.ids.max()}" if len(self.ids) else "no particles"
+            raise EkijokaError(f"particle {pid} is not in the output ({known})")
         order = np.argsort(self.columns["time"][rows], kind="stable")
         return {k: v[rows][order] for k, v in self.columns.items()}
 

@@ -4,6 +4,7 @@
 #include "boundBox.H"
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 Foam::ekijoka::demCoupling::demCoupling(const fvMesh& mesh, const vector& g)
 :
@@ -14,7 +15,9 @@ Foam::ekijoka::demCoupling::demCoupling(const fvMesh& mesh, const vector& g)
     couplingInterval_(1),
     demTimeStep_(0),
     uncoupledTime_(0),
-    ib_(nullptr)
+    ib_(nullptr),
+    addedDensity_(0),
+    couplingTime_(0)
 {
     IOobject io
     (
@@ -133,7 +136,7 @@ void Foam::ekijoka::demCoupling::read(const dictionary& dict)
     exchange_ = particleExchange::New(exchangeName, dem_(), dictFile_);
     {
         stepTimes::scope t(times_, stepTimes::exchange);
-        exchange_->receive(cloud_);
+        receive();
     }
     locate(true);
 
@@ -181,6 +184,49 @@ void Foam::ekijoka::demCoupling::locate(const bool atStart)
             );
         }
     }
+}
+
+
+void Foam::ekijoka::demCoupling::receive()
+{
+    const vectorField previous(cloud_.velocity);
+    const vectorField previousOmega(cloud_.omega);
+    const labelList previousIds(cloud_.id);
+    exchange_->receive(cloud_);
+    if (addedDensity_ <= 0) return;
+    cloud_.density -= addedDensity_;
+    if (previousIds == cloud_.id && couplingTime_ > 0)
+    {
+        acceleration_ = (cloud_.velocity - previous)/couplingTime_;
+        angularAcceleration_ = (cloud_.omega - previousOmega)/couplingTime_;
+    }
+    else
+    {
+        acceleration_ = vectorField(cloud_.size(), Zero);
+        angularAcceleration_ = vectorField(cloud_.size(), Zero);
+    }
+}
+
+
+void Foam::ekijoka::demCoupling::attach(immersedBoundary& ib)
+{
+    ib_ = &ib;
+    if (!active_ || ib.virtualMassDensity() <= 0) return;
+    addedDensity_ = ib.virtualMassDensity();
+    // rho' = rho + C_V rho_ref for every particle (one set command each:
+    // atom-style variables cannot read the radius between runs)
+    forAll(cloud_.id, i)
+    {
+        std::ostringstream cmd;
+        cmd.precision(17);
+        cmd << "set atom " << cloud_.id[i] << " density "
+            << cloud_.density[i] + addedDensity_;
+        dem_->command(cmd.str());
+    }
+    acceleration_ = vectorField(cloud_.size(), Zero);
+    angularAcceleration_ = vectorField(cloud_.size(), Zero);
+    Info<< "ekijoka: virtual mass: LIGGGHTS integrates the particle density + "
+        << addedDensity_ << " kg/m^3" << endl;
 }
 
 
@@ -253,6 +299,23 @@ void Foam::ekijoka::demCoupling::evolve(const Time& runTime)
         cloud_.clearLoads();
         if (load_.valid()) load_->addTo(cloud_, owned_, g_);
         if (ib_) ib_->addLoads(cloud_);
+        if (addedDensity_ > 0 && acceleration_.size() == cloud_.size())
+        {
+            // LIGGGHTS integrates m + C_V rho V and I + C_V rho V 2/5 r^2
+            virtualMassForce_ = vectorField(cloud_.size(), Zero);
+            virtualMassTorque_ = vectorField(cloud_.size(), Zero);
+            forAll(cloud_.id, i)
+            {
+                if (!owned_[i]) continue;
+                const scalar addedMass =
+                    addedDensity_*cloud_.mass(i)/cloud_.density[i];
+                virtualMassForce_[i] = addedMass*(acceleration_[i] - g_);
+                virtualMassTorque_[i] =
+                    0.4*addedMass*sqr(cloud_.radius[i])*angularAcceleration_[i];
+            }
+            cloud_.force += virtualMassForce_;
+            cloud_.torque += virtualMassTorque_;
+        }
         exchange_->send(cloud_);
     }
     {
@@ -261,7 +324,8 @@ void Foam::ekijoka::demCoupling::evolve(const Time& runTime)
     }
     {
         stepTimes::scope t(times_, stepTimes::exchange);
-        exchange_->receive(cloud_);
+        couplingTime_ = nSteps*demTimeStep_;
+        receive();
         locate(false);
     }
 }
@@ -273,8 +337,12 @@ void Foam::ekijoka::demCoupling::totalLoads
     vectorField& torque
 ) const
 {
+    // The output is the load on the particle: without the virtual-mass term,
+    // which only compensates LIGGGHTS's heavier mass
     force = cloud_.force;
+    if (virtualMassForce_.size() == force.size()) force -= virtualMassForce_;
     torque = cloud_.torque;
+    if (virtualMassTorque_.size() == torque.size()) torque -= virtualMassTorque_;
     Pstream::listCombineGather(force, plusEqOp<vector>());
     Pstream::listCombineGather(torque, plusEqOp<vector>());
 }

@@ -76,6 +76,12 @@ class demCoupling
         autoPtr<particleWriter> writer_;
         autoPtr<dictionary> ibDict_;
         immersedBoundary* ib_;
+        scalar addedDensity_;      //!< virtual-mass density C_V rho_ref
+        vectorField acceleration_; //!< over the last coupling interval
+        vectorField angularAcceleration_;
+        vectorField virtualMassForce_;  //!< its term in the last load sent
+        vectorField virtualMassTorque_;
+        scalar couplingTime_;      //!< length of the last coupling interval
         stepTimes times_;
 
 
@@ -87,6 +93,10 @@ class demCoupling
         void locate(const bool atStart);
 
         void printActiveParts() const;
+
+        //- Receive the particles; undo the virtual mass in their density
+        //  and estimate their acceleration
+        void receive();
 
         //- Loads summed over ranks, for output
         void totalLoads(vectorField& force, vectorField& torque) const;
@@ -110,7 +120,7 @@ public:
         const fileName& dictFile() const { return dictFile_; }
 
         //- The IB whose loads go to the particles at each coupling step
-        void attach(immersedBoundary& ib) { ib_ = &ib; }
+        void attach(immersedBoundary& ib);
 
         //- Refuse a fixed CFD step that is not a whole number of DEM steps
         void checkDeltaT(const Time& runTime) const;

@@ -6,15 +6,6 @@
 #include "indexedOctree.H"
 #include "treeDataCell.H"
 
-namespace
-{
-
-Foam::volVectorField::Internal& internal(Foam::volVectorField& f)
-{
-    return f.ref();
-}
-
-} // End anonymous namespace
 
 
 Foam::ekijoka::immersedBoundary::immersedBoundary
@@ -33,6 +24,8 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
     probe_(1.5),
     width_(1),
     h_(0),
+    virtualMass_(0),
+    referenceDensity_(0),
     emptyDir_(-1),
     f_
     (
@@ -59,12 +52,20 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
     ),
     nearest_(active_ ? mesh.nCells() : 0, -1),
     dist_(active_ ? mesh.nCells() : 0, GREAT),
-    impulseTime_(0)
+    impulseTime_(0),
+    lastSlip_(0),
+    debugLoads_(getenv("EKIJOKA_DEBUG_IB") != nullptr)
 {
     if (!active_) return;
 
     const dictionary& d = *dict;
-    checkKeys(d, {"force", "forcingBand", "probeDistance", "solidWidth"}, dictFile);
+    checkKeys
+    (
+        d,
+        {"force", "forcingBand", "probeDistance", "solidWidth", "virtualMass",
+         "referenceDensity"},
+        dictFile
+    );
     const word method = readOptional<word>(d, "force", "momentumExchange", dictFile);
     if (method == "surfaceTraction") method_ = forceMethod::surfaceTraction;
     else if (method != "momentumExchange")
@@ -78,6 +79,14 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
     band_ = readOptional<scalar>(d, "forcingBand", 1.0, dictFile);
     probe_ = readOptional<scalar>(d, "probeDistance", 1.5, dictFile);
     width_ = readOptional<scalar>(d, "solidWidth", 1.0, dictFile);
+    virtualMass_ = readOptional<scalar>(d, "virtualMass", 0.0, dictFile);
+    if (virtualMass_ > 0)
+    {
+        referenceDensity_ = readRequired<scalar>
+        (
+            d, "referenceDensity", dictFile, "referenceDensity 1000;"
+        );
+    }
     if (probe_ <= band_)
     {
         inputError
@@ -109,6 +118,8 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
     Info<< "ekijoka: immersed boundary: force " << method
         << ", forcing band " << band_ << ", probe " << probe_
         << ", phiS width " << width_ << " cells (h = " << h_ << " m)"
+        << ", virtual mass " << virtualMass_ << " x " << referenceDensity_
+        << " kg/m^3"
         << (emptyDir_ >= 0 ? ", 2D: particles are disks of the mesh thickness" : "")
         << endl;
 }
@@ -266,11 +277,17 @@ void Foam::ekijoka::immersedBoundary::update
 }
 
 
-Foam::tmp<Foam::volVectorField>
-Foam::ekijoka::immersedBoundary::withForcing(const tmp<volVectorField>& H) const
+void Foam::ekijoka::immersedBoundary::addForcing
+(
+    volVectorField& HbyA,
+    const volScalarField& rAU
+) const
 {
-    if (!active_) return H;
-    return H + f_;
+    // f is zero outside the forcing cells (locateCells clears it there)
+    for (const label c : forcing_)
+    {
+        HbyA[c] += rAU[c]*f_[c];
+    }
 }
 
 
@@ -311,22 +328,25 @@ void Foam::ekijoka::immersedBoundary::correct
 {
     if (!active_) return;
     computeTargets(U);
+    scalar slip = 0;
     for (const label c : forcing_)
     {
         const vector du = Utarget_[c] - U[c];
+        slip = max(slip, mag(du));
         f_[c] += du/rAU[c];
         if (final) U[c] = Utarget_[c];
     }
-    if (final) U.correctBoundaryConditions();
+    if (final)
+    {
+        // what the last projection left of the no-slip condition, before
+        // the forcing cells are set to their targets
+        lastSlip_ = returnReduce(slip, maxOp<scalar>());
+        U.correctBoundaryConditions();
+    }
 }
 
 
-Foam::scalar Foam::ekijoka::immersedBoundary::slip(const volVectorField& U) const
-{
-    scalar s = 0;
-    for (const label c : forcing_) s = max(s, mag(U[c] - Utarget_[c]));
-    return returnReduce(s, maxOp<scalar>());
-}
+
 
 
 void Foam::ekijoka::immersedBoundary::computeLoads
@@ -357,6 +377,17 @@ void Foam::ekijoka::immersedBoundary::computeLoads
             F[k] += fc;
             T[k] += r ^ fc;
         }
+        if (debugLoads_)
+        {
+            vectorField sf(n, Zero), sb(n, Zero);
+            for (const label c : cells_)
+            {
+                sf[nearest_[c]] -= f_[c]*mesh_.V()[c];
+                sb[nearest_[c]] -= phiS_[c]*rho[c]*mesh_.V()[c]*g;
+            }
+            Pout<< "IBDEBUG -sumfV " << sf << " dPdt " << (P - momentum0_)/dt
+                << " buoy " << sb << endl;
+        }
         F += (P - momentum0_)/dt;
         T += (L - angMomentum0_)/dt;
         momentum0_ = P;
@@ -364,15 +395,16 @@ void Foam::ekijoka::immersedBoundary::computeLoads
     }
     else
     {
+        // The discrete gradient of phiS (not the analytic one): with it the
+        // sum is a discrete integration by parts of the traction, and a
+        // hydrostatic pressure gives sum(phiS grad p V) = buoyancy.
         const volTensorField gradU(fvc::grad(U));
-        const scalar w = width_*h_;
+        const volVectorField gradPhiSField(fvc::grad(phiS_));
         for (const label c : cells_)
         {
             const label k = nearest_[c];
-            const scalar R = cloud_.radius[k];
-            if (mag(dist_[c] + R - rampCentre(R)) >= w) continue;
             const vector r = relative(C[c] - cloud_.position[k]);
-            const vector gradPhiS = -r/(2*w*mag(r));
+            const vector& gradPhiS = gradPhiSField[c];
             const tensor sigma =
                 -p[c]*tensor::I + mu[c]*(gradU[c] + gradU[c].T());
             const vector fc = -(sigma & gradPhiS)*V[c];

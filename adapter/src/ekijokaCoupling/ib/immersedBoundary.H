@@ -47,6 +47,8 @@ Usage
         forcingBand     1;      // forcing cells reach d < band (cells)
         probeDistance   1.5;    // l, from the surface (cells)
         solidWidth      1;      // w of phiS on each side (cells)
+        virtualMass     1.5;    // C_V (optional; 0 = off)
+        referenceDensity 1000;  // rho_f for C_V (required with virtualMass)
     }
     \endverbatim
 
@@ -56,6 +58,18 @@ Usage
     | forcingBand   | outer edge of the forcing band [cells]| 1       |
     | probeDistance | probe distance from surface [cells]   | 1.5     |
     | solidWidth    | half-width of phiS [cells]            | 1       |
+    | virtualMass   | C_V of the virtual-mass stabilisation | 0       |
+    | referenceDensity | fluid density for C_V [kg/m^3]     | (required with virtualMass) |
+
+    Virtual-mass stabilisation (Schwarz, Kempe & Froehlich 2015): the load
+    is explicit (computed in one step, applied in the next), so the part of
+    it that answers the particle's own acceleration (the fluid the forcing
+    drags along: added mass, and at coarse resolution the forcing band) acts
+    one step late; it grows when that mass exceeds the particle's. With C_V,
+    LIGGGHTS integrates the mass m + C_V rho_ref V and we send
+    F + C_V rho_ref V (a_lag - g), which is the same equation of motion up to
+    the lag of the added term; stable while m_a < m + 2 C_V rho_ref V. The
+    contact inertia is that of the heavier mass: collisions last longer.
 
 SourceFiles
     immersedBoundary.C
@@ -88,6 +102,8 @@ private:
         forceMethod method_;
         scalar band_, probe_, width_;   //!< in cells
         scalar h_;                      //!< cell size [m]
+        scalar virtualMass_;            //!< C_V of the stabilisation
+        scalar referenceDensity_;       //!< rho_f of the stabilisation
         label emptyDir_;                //!< -1 in 3D
 
         volVectorField f_;              //!< forcing density [N/m^3]
@@ -107,6 +123,8 @@ private:
         vectorField impulse_, angImpulse_;
         scalar impulseTime_;
         labelList ids_;                 //!< cloud ids the arrays belong to
+        scalar lastSlip_;
+        bool debugLoads_;               //!< EKIJOKA_DEBUG_IB set: print parts
 
 
     // Private member functions
@@ -138,11 +156,17 @@ public:
 
         bool active() const { return active_; }
 
+        //- Virtual-mass stabilisation: added density C_V rho_ref (0: off)
+        scalar virtualMassDensity() const
+        {
+            return virtualMass_*referenceDensity_;
+        }
+
         //- The particles moved: find their cells, phiS and forcing cells
         void update(const volScalarField& rho, const volVectorField& U);
 
-        //- H (of UEqn) plus the forcing density, for HbyA
-        tmp<volVectorField> withForcing(const tmp<volVectorField>& H) const;
+        //- HbyA += rAU f in the forcing cells (the forcing as part of H)
+        void addForcing(volVectorField& HbyA, const volScalarField& rAU) const;
 
         //- After a velocity correction: correct the forcing toward the target
         void correct(volVectorField& U, const volScalarField& rAU, bool final);
@@ -160,8 +184,9 @@ public:
         //- Add the mean load since the last call to the cloud's loads
         void addLoads(particleCloud& cloud);
 
-        //- Largest |u - u_target| in the forcing cells (all ranks)
-        scalar slip(const volVectorField& U) const;
+        //- Largest |u_target - u| in the forcing cells after the last
+        //  pressure projection of the step (all ranks)
+        scalar slip() const { return lastSlip_; }
 };
 
 } // End namespace ekijoka
