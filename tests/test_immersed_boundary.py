@@ -53,3 +53,35 @@ def test_sphere_split_between_two_ranks_gets_its_whole_load(tmp_path, foam_env):
     # each rank sends its cells' share; the exchange sums them: the same load as in
     # serial to the linear-solver tolerance (GAMG, 1e-9 absolute on p_rgh)
     np.testing.assert_allclose(F2, F1, rtol=1e-6, atol=1e-12)
+
+
+def test_light_sphere_floats_at_its_archimedes_immersion(tmp_path, foam_env):
+    """Specific gravity 0.5, released under the surface: it rises, bobs and floats half
+    immersed. The classic failure of explicit coupling (density ratio below 1); stable
+    here through the inner fluid momentum and the virtual-mass term."""
+    L, H, d, n = 0.06, 0.1, 0.02, 18   # d/h = 6
+    deck = (deck_header((0, 0, 0), (L, L, H), dt=1e-4) +
+            f"create_atoms 1 single 0.03 0.03 0.035 units box\nset atom 1 diameter {d} density 500\n"
+            + DECK_FOOTER)
+    props = 'deck "DEM/in.liggghts";\nimmersedBoundary { virtualMass 1.5; referenceDensity 1000; }\n'
+    # a liquid 100x more viscous than water damps the bobbing within the run; no
+    # surface tension, whose meniscus force (2 pi R sigma) would shift the balance by 20 %
+    case = BoxCase(tmp_path / "float", hi=(L, L, H), cells=(n, n, 30), deck=deck, dem_properties=props,
+                   end_time=1.2, write_interval=0.05, delta_t=1e-3, water_level=0.05, sigma=0.0,
+                   transport="water { transportModel Newtonian; nu 1e-4; rho 1000; }\n"
+                             "air { transportModel Newtonian; nu 1.48e-05; rho 1; }").write()
+    run_solver(case.root, foam_env)
+    tr = ekijoka.read_particles(case.root / "postProcessing/particles.csv").trajectory(1)
+    immersion = []
+    for t, path in time_dirs(case.root)[1:]:
+        alpha = read_internal_field(path / "alpha.water", n * n * 30).reshape(30, n, n)
+        level = alpha[:, 0, 0].sum() * H / 30          # water column in a far corner
+        z = tr["z"][np.argmin(np.abs(tr["time"] - t))]
+        immersion.append((level - (z - d / 2)) / d)
+    immersion = np.array(immersion)
+    early, late = immersion[2:10], immersion[-8:]   # 0.15-0.5 s and the last 0.4 s
+    # at rest half immersed, within 5 % of the diameter (the acceptance bound)
+    assert abs(late.mean() - 0.5) < 0.05, late
+    # bobbing decays, never grows
+    assert np.ptp(late) < 0.5 * np.ptp(early), (early, late)
+    assert tr["z"].max() < H and np.abs(tr["vz"]).max() < 1.0

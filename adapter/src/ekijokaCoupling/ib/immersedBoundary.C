@@ -20,8 +20,8 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
     cloud_(cloud),
     active_(dict != nullptr),
     method_(forceMethod::momentumExchange),
-    band_(1),
-    probe_(1.5),
+    band_(0.5),
+    probe_(1.0),
     width_(1),
     h_(0),
     virtualMass_(0),
@@ -76,8 +76,8 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
             "use one of: momentumExchange surfaceTraction"
         );
     }
-    band_ = readOptional<scalar>(d, "forcingBand", 1.0, dictFile);
-    probe_ = readOptional<scalar>(d, "probeDistance", 1.5, dictFile);
+    band_ = readOptional<scalar>(d, "forcingBand", 0.5, dictFile);
+    probe_ = readOptional<scalar>(d, "probeDistance", 1.0, dictFile);
     width_ = readOptional<scalar>(d, "solidWidth", 1.0, dictFile);
     virtualMass_ = readOptional<scalar>(d, "virtualMass", 0.0, dictFile);
     if (virtualMass_ > 0)
@@ -421,8 +421,26 @@ void Foam::ekijoka::immersedBoundary::computeLoads
 void Foam::ekijoka::immersedBoundary::addLoads(particleCloud& cloud)
 {
     if (!active_ || impulseTime_ <= 0 || ids_ != cloud.id) return;
-    cloud.force += impulse_/impulseTime_;
-    cloud.torque += angImpulse_/impulseTime_;
+    if (emptyDir_ < 0)
+    {
+        cloud.force += impulse_/impulseTime_;
+        cloud.torque += angImpulse_/impulseTime_;
+    }
+    else
+    {
+        // 2D: the flow acts on a disk of the mesh's thickness t, LIGGGHTS moves
+        // a sphere. Scale the load by the mass ratio so that both accelerate
+        // alike: F_sphere = F_disk m_s/m_d with m_s/m_d = 4R/(3t), and
+        // T_sphere = T_disk I_s/I_d = 0.8 (m_s/m_d) T_disk (I_s = 2/5 m_s R^2,
+        // I_d = 1/2 m_d R^2). Gravity and contacts act on the sphere as usual.
+        const scalar t = mesh_.bounds().span()[emptyDir_];
+        forAll(cloud.id, i)
+        {
+            const scalar ratio = 4*cloud.radius[i]/(3*t);
+            cloud.force[i] += ratio*impulse_[i]/impulseTime_;
+            cloud.torque[i] += 0.8*ratio*angImpulse_[i]/impulseTime_;
+        }
+    }
     impulse_ = Zero;
     angImpulse_ = Zero;
     impulseTime_ = 0;

@@ -36,7 +36,11 @@ Description
 
     2D meshes (one cell thick, empty front and back): distances are taken
     in the plane, so a particle is a disk (a cylinder of the mesh's
-    thickness) for the fluid.
+    thickness t) for the fluid, while LIGGGHTS moves a sphere of the same
+    radius and density. The load sent is scaled by the mass ratio
+    m_sphere/m_disk = 4R/(3t) (torque: by the inertia ratio, 0.8 of that),
+    so that the sphere accelerates as the disk would; a neutrally buoyant
+    disk stays neutrally buoyant. Contacts are those of the spheres.
 
 Usage
     In constant/demProperties:
@@ -44,8 +48,8 @@ Usage
     immersedBoundary
     {
         force           momentumExchange;   // or surfaceTraction
-        forcingBand     1;      // forcing cells reach d < band (cells)
-        probeDistance   1.5;    // l, from the surface (cells)
+        forcingBand     0.5;    // forcing cells reach d < band (cells)
+        probeDistance   1;      // l, from the surface (cells)
         solidWidth      1;      // w of phiS on each side (cells)
         virtualMass     1.5;    // C_V (optional; 0 = off)
         referenceDensity 1000;  // rho_f for C_V (required with virtualMass)
@@ -55,8 +59,14 @@ Usage
     | key           | meaning                               | default |
     |---------------|---------------------------------------|---------|
     | force         | momentumExchange or surfaceTraction   | momentumExchange |
-    | forcingBand   | outer edge of the forcing band [cells]| 1       |
-    | probeDistance | probe distance from surface [cells]   | 1.5     |
+    | forcingBand   | outer edge of the forcing band [cells]| 0.5     |
+    | probeDistance | probe distance from surface [cells]   | 1       |
+
+    The defaults come from the ten Cate E2 settling sphere at d/h = 6: a band
+    of one cell with the probe at 1.5 cells drags a shell of fluid along (the
+    sphere settled 13 % slow at 0.2 s); half a cell with the probe at one cell
+    was within 5 % of the experiment. The interior cells are all forced, so
+    the body stays closed however thin the band.
     | solidWidth    | half-width of phiS [cells]            | 1       |
     | virtualMass   | C_V of the virtual-mass stabilisation | 0       |
     | referenceDensity | fluid density for C_V [kg/m^3]     | (required with virtualMass) |

@@ -1,0 +1,169 @@
+"""Small OpenFOAM + LIGGGHTS cases built in Python (tests, benchmarks): a closed box of
+water at rest (or air), a LIGGGHTS deck, and constant/demProperties."""
+import os
+import shutil
+import subprocess
+from dataclasses import dataclass, field
+from pathlib import Path
+
+HEADER = "FoamFile {{ version 2.0; format ascii; class {cls}; object {obj}; }}\n\n"
+
+
+def foam_file(path: Path, body: str, cls="dictionary"):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(HEADER.format(cls=cls, obj=path.name) + body)
+
+
+def deck_header(lo, hi, dt=1e-5, gravity=(0, 0, -1), g=9.81, periodic="f f f"):
+    """The start of a LIGGGHTS deck for a box lo-hi with gravity and the coupling fixes
+    expected by interIbDemFoam (contacts: linear spring-dashpot)."""
+    gx, gy, gz = gravity
+    return f"""atom_style granular
+atom_modify map array
+boundary {periodic}
+newton off
+communicate single vel yes
+units si
+region box block {lo[0]} {hi[0]} {lo[1]} {hi[1]} {lo[2]} {hi[2]} units box
+create_box 1 box
+neighbor 0.001 bin
+neigh_modify delay 0
+fix kn all property/global kn peratomtypepair 1 1.0e4
+fix kt all property/global kt peratomtypepair 1 2.5e3
+fix cn all property/global gamman_abs peratomtypepair 1 0.5
+fix ct all property/global gammat_abs peratomtypepair 1 0.25
+fix mu all property/global coefficientFriction peratomtypepair 1 0.5
+pair_style gran model hooke/stiffness tangential history absolute_damping on
+pair_coeff * *
+timestep {dt!r}
+fix gravi all gravity {g} vector {gx} {gy} {gz}
+"""
+
+
+DECK_FOOTER = """fix integr all nve/sphere
+fix cfd all couple/cfd couple_every 1 mpi
+fix cfd2 all couple/cfd/force transfer_density yes
+"""
+
+
+@dataclass
+class BoxCase:
+    """A closed box full of water at rest, with a LIGGGHTS deck in DEM/in.liggghts."""
+
+    root: Path
+    lo: tuple = (0.0, 0.0, 0.0)
+    hi: tuple = (0.1, 0.1, 0.1)
+    cells: tuple = (4, 4, 4)
+    g: tuple = (0.0, 0.0, -9.81)
+    delta_t: float = 1e-3
+    end_time: float = 0.01
+    write_interval: float = 0.01
+    adjust_time_step: bool = False
+    write_control: str = "runTime"
+    dem_properties: str = 'deck "DEM/in.liggghts";\ncouplingInterval 1;\n'
+    deck: str = ""
+    decomposition: tuple = (1, 1, 2)
+    water: bool = True
+    extra_control: str = ""
+    # PCG converges where GAMG stalls on a near-hydrostatic start; GAMG for big meshes
+    pressure_solver: str = "solver PCG; preconditioner DIC; tolerance 1e-9; relTol 0;"
+    sigma: float = 0.07
+    water_level: float = None   # water below this z (setFields), air above; None: all water
+    transport: str = ("water { transportModel Newtonian; nu 1e-06; rho 1000; }\n"
+                      "air { transportModel Newtonian; nu 1.48e-05; rho 1; }")
+    env: dict = field(default_factory=dict)
+
+    def write(self):
+        r = Path(self.root)
+        if r.exists():
+            shutil.rmtree(r)
+        (lo, hi), (nx, ny, nz) = (self.lo, self.hi), self.cells
+        verts = [(lo[0], lo[1], lo[2]), (hi[0], lo[1], lo[2]), (hi[0], hi[1], lo[2]), (lo[0], hi[1], lo[2]),
+                 (lo[0], lo[1], hi[2]), (hi[0], lo[1], hi[2]), (hi[0], hi[1], hi[2]), (lo[0], hi[1], hi[2])]
+        vtext = " ".join("(%r %r %r)" % v for v in verts)
+        foam_file(r / "system/blockMeshDict", f"""scale 1;
+vertices ({vtext});
+blocks (hex (0 1 2 3 4 5 6 7) ({nx} {ny} {nz}) simpleGrading (1 1 1));
+boundary (walls {{ type wall; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2) (0 3 2 1) (4 5 6 7)); }});
+""")
+        foam_file(r / "system/controlDict", f"""application interIbDemFoam;
+startFrom startTime; startTime 0; stopAt endTime; endTime {self.end_time!r};
+deltaT {self.delta_t!r}; writeControl {self.write_control}; writeInterval {self.write_interval!r};
+purgeWrite 0; writeFormat ascii; writePrecision 12; writeCompression off;
+timeFormat general; timePrecision 12; runTimeModifiable no;
+adjustTimeStep {'yes' if self.adjust_time_step else 'no'}; maxCo 0.5; maxAlphaCo 0.5; maxDeltaT 1;
+{self.extra_control}
+""")
+        foam_file(r / "system/fvSchemes", """ddtSchemes { default Euler; }
+gradSchemes { default Gauss linear; }
+divSchemes { div(rhoPhi,U) Gauss linearUpwind grad(U); div(phi,alpha) Gauss vanLeer;
+  div(phirb,alpha) Gauss linear; div(((rho*nuEff)*dev2(T(grad(U))))) Gauss linear; }
+laplacianSchemes { default Gauss linear corrected; }
+interpolationSchemes { default linear; }
+snGradSchemes { default corrected; }
+""")
+        foam_file(r / "system/fvSolution", """solvers {
+ "alpha.water.*" { nAlphaCorr 1; nAlphaSubCycles 1; cAlpha 1; MULESCorr no; nLimiterIter 3;
+   solver smoothSolver; smoother symGaussSeidel; tolerance 1e-8; relTol 0; }
+ "pcorr.*" { solver PCG; preconditioner DIC; tolerance 1e-8; relTol 0; }
+ p_rgh { %s }
+ p_rghFinal { $p_rgh; relTol 0; }
+ U { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-9; relTol 0; }
+}
+PIMPLE { momentumPredictor no; nOuterCorrectors 1; nCorrectors 2; nNonOrthogonalCorrectors 0;
+  pRefCell 0; pRefValue 0; }
+""" % self.pressure_solver)
+        px, py, pz = self.decomposition
+        foam_file(r / "system/decomposeParDict",
+                  f"numberOfSubdomains {px*py*pz};\nmethod simple;\ncoeffs {{ n ({px} {py} {pz}); }}\n")
+        foam_file(r / "constant/transportProperties", "phases (water air);\n%s\nsigma %r;\n"
+                  % (self.transport, self.sigma))
+        if self.water_level is not None:
+            foam_file(r / "system/setFieldsDict", f"""defaultFieldValues (volScalarFieldValue alpha.water 0);
+regions (boxToCell {{ box (-1e3 -1e3 -1e3) (1e3 1e3 {self.water_level!r}); fieldValues (volScalarFieldValue alpha.water 1); }});
+""")
+        foam_file(r / "constant/turbulenceProperties", "simulationType laminar;\n")
+        foam_file(r / "constant/g", "dimensions [0 1 -2 0 0 0 0];\nvalue (%r %r %r);\n" % self.g,
+                  cls="uniformDimensionedVectorField")
+        if self.dem_properties is not None:
+            foam_file(r / "constant/demProperties", self.dem_properties)
+        walls = "boundaryField { walls { type %s; } }\n"
+        foam_file(r / "0/alpha.water", "dimensions [0 0 0 0 0 0 0];\ninternalField uniform %d;\n"
+                  % (1 if self.water else 0) + walls % "zeroGradient", cls="volScalarField")
+        foam_file(r / "0/U", "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
+                  + walls % "noSlip", cls="volVectorField")
+        foam_file(r / "0/p_rgh", "dimensions [1 -1 -2 0 0 0 0];\ninternalField uniform 0;\n"
+                  "boundaryField { walls { type fixedFluxPressure; value uniform 0; } }\n",
+                  cls="volScalarField")
+        (r / "DEM").mkdir(exist_ok=True)
+        (r / "DEM/in.liggghts").write_text(self.deck)
+        return self
+
+
+def run(cmd, cwd, env, check=True, timeout=900):
+    """Run a command in a case; on an unexpected failure show the end of its output."""
+    proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout)
+    if check and proc.returncode != 0:
+        tail = "\n".join((proc.stdout + proc.stderr).splitlines()[-40:])
+        raise AssertionError(f"{' '.join(map(str, cmd))} failed in {cwd} ({proc.returncode}):\n{tail}")
+    return proc
+
+
+def mpirun(n):
+    return ["mpirun", "-np", str(n)] if n > 1 else []
+
+
+def run_solver(case: Path, env, nprocs=1, check=True, solver="interIbDemFoam"):
+    """blockMesh, decomposePar if parallel, then the solver. Returns the solver's process."""
+    run(["blockMesh"], case, env)
+    if (case / "system/setFieldsDict").is_file():
+        run(["setFields"], case, env)
+    if nprocs > 1:
+        run(["decomposePar", "-force"], case, env)
+        return run(mpirun(nprocs) + [solver, "-parallel"], case, env, check=check)
+    return run([solver], case, env, check=check)
+
+
+def error_lines(proc):
+    """Our one-line input errors, from both streams."""
+    return [l for l in (proc.stdout + proc.stderr).splitlines() if l.startswith("ekijoka: error:")]

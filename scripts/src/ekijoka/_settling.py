@@ -1,0 +1,147 @@
+"""The ten Cate et al. (2002) settling sphere (Phys. Fluids 14:4012) and a floating
+sphere, built as BoxCase runs of interIbDemFoam, with their error measures.
+
+Reference data: ../shared/reference/tenCate2002_*.csv (see the README there)."""
+import csv
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ._boxcase import DECK_FOOTER, BoxCase, deck_header, run_solver
+from ._cases import repo_root
+from ._errors import EkijokaError
+from ._foam import read_internal_field, time_dirs
+from ._particles import read_particles
+
+D_P, RHO_P = 0.015, 1120.0            # nylon sphere
+BOX = (0.1, 0.1, 0.16)                # m
+Z0 = 0.1275                           # release height of the centre (gap 8 d_p)
+GAMG = "solver GAMG; smoother DIC; tolerance 1e-7; relTol 0.01;"
+
+
+def reference_dir() -> Path:
+    d = repo_root().parent / "shared" / "reference"
+    if not d.is_dir():
+        raise EkijokaError(f"{d}: reference data not found (it sits beside the checkout)")
+    return d
+
+
+def _read_csv(path):
+    rows = [r for r in csv.reader(l for l in path.open() if not l.startswith("#"))]
+    return rows[0], rows[1:]
+
+
+def tencate_fluid(case: str) -> dict:
+    header, rows = _read_csv(reference_dir() / "tenCate2002_cases.csv")
+    for r in rows:
+        if r[0] == case:
+            rec = dict(zip(header, r))
+            return {"rho": float(rec["rho_f_kg_m3"]), "nu": float(rec["nu_f_m2_s"]),
+                    "u_inf": float(rec["u_inf_exp_m_s"]), "Re": float(rec["Re_derived"])}
+    raise EkijokaError(f"tenCate2002_cases.csv: no case {case} (E1-E4)")
+
+
+def tencate_reference(case: str, what: str) -> np.ndarray:
+    """(t, value) of the digitised curve: what = 'velocity' (m/s, negative down) or
+    'gap' (h/d_p)."""
+    matches = sorted(reference_dir().glob(f"tenCate2002_{case}_*_{what}_vs_time.csv"))
+    if not matches:
+        raise EkijokaError(f"no reference {what} curve for {case} in {reference_dir()}")
+    _, rows = _read_csv(matches[0])
+    data = np.array(rows, dtype=float)
+    return data[np.argsort(data[:, 0])]
+
+
+def tencate_case(root, case="E2", res=6, end_time=0.5, dt=2e-3, write=0.02, nprocs=1, ib=""):
+    """A BoxCase of ten Cate's experiment at d_p/h = res."""
+    fluid = tencate_fluid(case)
+    h = D_P / res
+    cells = (round(BOX[0] / h), round(BOX[1] / h), round(BOX[2] / h))
+    deck = (deck_header((0, 0, 0), BOX, dt=1e-4)
+            + "fix floor all wall/gran model hooke/stiffness tangential history "
+              "primitive type 1 zplane 0.0 absolute_damping on\n"
+            + f"create_atoms 1 single 0.05 0.05 {Z0} units box\n"
+              f"set atom 1 diameter {D_P} density {RHO_P}\n" + DECK_FOOTER)
+    props = ('deck "DEM/in.liggghts";\nimmersedBoundary { virtualMass 1.5; referenceDensity %r; %s }\n'
+             % (fluid["rho"], ib))
+    transport = (f"water {{ transportModel Newtonian; nu {fluid['nu']!r}; rho {fluid['rho']!r}; }}\n"
+                 "air { transportModel Newtonian; nu 1.48e-05; rho 1; }")
+    return BoxCase(root, hi=BOX, cells=cells, deck=deck, dem_properties=props, end_time=end_time,
+                   write_interval=write, delta_t=dt, transport=transport, pressure_solver=GAMG,
+                   decomposition=(1, 1, nprocs)).write()
+
+
+@dataclass
+class SettlingResult:
+    case: str
+    res: float
+    t: np.ndarray
+    z: np.ndarray
+    vz: np.ndarray
+    wall: float
+
+    def velocity_error(self):
+        """Relative error of the settling velocity against the reference curve, over the
+        reference points inside the run (before the sphere feels the bottom: gap > 1 d)."""
+        ref = tencate_reference(self.case, "velocity")
+        gap = (self.z - D_P / 2) / D_P
+        ok = gap > 1.0
+        t_end = self.t[ok].max()
+        sel = (ref[:, 0] <= t_end) & (ref[:, 0] >= self.t[1])
+        if not sel.any():
+            return np.nan
+        v = np.interp(ref[sel, 0], self.t, self.vz)
+        return float(np.sqrt(np.mean((v - ref[sel, 1]) ** 2)) / abs(ref[sel, 1]).max())
+
+    def terminal_velocity(self):
+        """Largest settling speed reached (the plateau, before the bottom slows it)."""
+        return float(-self.vz.min())
+
+    def arrival_time(self, gap=0.1):
+        """Time the gap to the bottom falls below `gap` d_p, or nan."""
+        g = (self.z - D_P / 2) / D_P
+        below = np.nonzero(g < gap)[0]
+        return float(self.t[below[0]]) if below.size else np.nan
+
+
+def run_tencate(root, case="E2", res=6, end_time=0.5, nprocs=1, env=None, **kw) -> SettlingResult:
+    c = tencate_case(Path(root), case, res, end_time, nprocs=nprocs, **kw)
+    start = time.perf_counter()
+    run_solver(c.root, env, nprocs=nprocs)
+    wall = time.perf_counter() - start
+    tr = read_particles(c.root / "postProcessing/particles.csv").trajectory(1)
+    return SettlingResult(case, res, tr["time"], tr["z"], tr["vz"], wall)
+
+
+FLOAT = dict(L=0.06, H=0.1, d=0.02, level=0.05, rho_p=500.0)
+
+
+def floating_case(root, n=18, end_time=1.2, nu=1e-4):
+    """A sphere of specific gravity 0.5 released under the free surface (no surface
+    tension), n cells across a 0.06 m box."""
+    L, H, d = FLOAT["L"], FLOAT["H"], FLOAT["d"]
+    nz = round(n * H / L)
+    deck = (deck_header((0, 0, 0), (L, L, H), dt=1e-4)
+            + f"create_atoms 1 single 0.03 0.03 0.035 units box\nset atom 1 diameter {d} "
+              f"density {FLOAT['rho_p']}\n" + DECK_FOOTER)
+    props = 'deck "DEM/in.liggghts";\nimmersedBoundary { virtualMass 1.5; referenceDensity 1000; }\n'
+    return BoxCase(root, hi=(L, L, H), cells=(n, n, nz), deck=deck, dem_properties=props,
+                   end_time=end_time, write_interval=0.05, delta_t=1e-3, water_level=FLOAT["level"],
+                   sigma=0.0, transport=f"water {{ transportModel Newtonian; nu {nu!r}; rho 1000; }}\n"
+                                        "air { transportModel Newtonian; nu 1.48e-05; rho 1; }").write()
+
+
+def immersion_history(case_dir, n):
+    """(t, immersed depth / d) at write times, the water level taken in a far corner."""
+    L, H, d = FLOAT["L"], FLOAT["H"], FLOAT["d"]
+    nz = round(n * H / L)
+    tr = read_particles(Path(case_dir) / "postProcessing/particles.csv").trajectory(1)
+    out = []
+    for t, path in time_dirs(case_dir)[1:]:
+        alpha = read_internal_field(path / "alpha.water", n * n * nz).reshape(nz, n, n)
+        level = alpha[:, 0, 0].sum() * H / nz
+        z = tr["z"][np.argmin(np.abs(tr["time"] - t))]
+        out.append((t, (level - (z - d / 2)) / d))
+    return np.array(out)
