@@ -1,0 +1,104 @@
+"""ekijoka bench-settling OUTDIR: the coupled solver's accuracy against its cost.
+
+Runs the ten Cate et al. (2002) settling sphere (cases and resolutions d/h of your
+choice) and the floating sphere of specific gravity 0.5, then writes OUTDIR/settling.md,
+OUTDIR/settling.csv, OUTDIR/settling_velocity.png (velocity against time with the
+experiment) and OUTDIR/accuracy_cost.png (error against wall time)."""
+import csv
+import subprocess
+from pathlib import Path
+
+import numpy as np
+
+from .._cases import repo_root
+from .._settling import FLOAT, floating_case, immersion_history, run_tencate, tencate_fluid, tencate_reference
+from .._boxcase import run_solver
+
+
+def add_parser(sub):
+    p = sub.add_parser("bench-settling", help="ten Cate settling + floating sphere: error vs wall time")
+    p.add_argument("outdir")
+    p.add_argument("--cases", nargs="+", default=["E2"], help="ten Cate cases (default E2)")
+    p.add_argument("--res", nargs="+", type=float, default=[4, 6, 8], help="d_p/h (default 4 6 8)")
+    p.add_argument("--end-time", type=float, default=0.6, help="settling time simulated [s]")
+    p.add_argument("--float-res", nargs="*", type=int, default=[12, 18, 24],
+                   help="cells across the floating-sphere box (default 12 18 24; none to skip)")
+    p.add_argument("-np", type=int, default=2, help="MPI ranks (default 2)")
+
+
+def foam_env():
+    out = subprocess.run(["bash", "-c", f". '{repo_root()}/build/bashrc' && env -0"],
+                         capture_output=True, check=True).stdout
+    return dict(i.split("=", 1) for i in out.decode().split("\0") if "=" in i)
+
+
+def run(args):
+    import time
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out = Path(args.outdir)
+    out.mkdir(parents=True, exist_ok=True)
+    env = foam_env()
+    rows, results = [], []
+    for case in args.cases:
+        for res in args.res:
+            r = run_tencate(out / f"tenCate_{case}_res{res:g}", case, res, args.end_time,
+                            nprocs=args.np, env=env)
+            results.append(r)
+            u_exp = tencate_fluid(case)["u_inf"]
+            rows.append(dict(test=f"tenCate {case}", resolution=f"d/h={res:g}",
+                             error=r.velocity_error(), error_kind="rms(v - v_exp)/max|v_exp|",
+                             extra=f"max speed {r.terminal_velocity():.4f} m/s (exp. terminal {u_exp})",
+                             wall_s=r.wall))
+            print(rows[-1])
+    for n in args.float_res:
+        c = floating_case(out / f"floating_n{n}", n)
+        start = time.perf_counter()
+        run_solver(c.root, env, nprocs=1)
+        wall = time.perf_counter() - start
+        hist = immersion_history(c.root, n)
+        late = hist[hist[:, 0] > hist[-1, 0] - 0.4, 1]
+        rows.append(dict(test="floating SG 0.5", resolution=f"d/h={n * FLOAT['d'] / FLOAT['L']:g}",
+                         error=abs(late.mean() - 0.5), error_kind="|immersion/d - 1/2| (last 0.4 s)",
+                         extra=f"bobbing amplitude {np.ptp(late) / 2:.3f} d", wall_s=wall))
+        print(rows[-1])
+
+    with (out / "settling.csv").open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    lines = ["| test | resolution | error | measure | notes | wall time [s] |", "|---|---|---|---|---|---|"]
+    lines += [f"| {r['test']} | {r['resolution']} | {r['error']:.3f} | {r['error_kind']} | {r['extra']} | "
+              f"{r['wall_s']:.0f} |" for r in rows]
+    (out / "settling.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+    if results:
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for case in args.cases:
+            ref = tencate_reference(case, "velocity")
+            ax.plot(ref[:, 0], -ref[:, 1], "k.", ms=4, label=f"{case} experiment")
+        for r in results:
+            ax.plot(r.t, -r.vz, label=f"{r.case} d/h={r.res:g}")
+        ax.set(xlabel="t [s]", ylabel="settling velocity [m/s]", xlim=(0, args.end_time),
+               title="ten Cate et al. (2002) settling sphere")
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(out / "settling_velocity.png", dpi=120)
+        plt.close(fig)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for test in sorted({r["test"] for r in rows}):
+        sel = [r for r in rows if r["test"] == test]
+        ax.loglog([r["wall_s"] for r in sel], [max(r["error"], 1e-4) for r in sel], "o-", label=test)
+        for r in sel:
+            ax.annotate(r["resolution"], (r["wall_s"], max(r["error"], 1e-4)), fontsize=7)
+    ax.set(xlabel="wall time [s]", ylabel="error", title="accuracy against cost (2 cores)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "accuracy_cost.png", dpi=120)
+    plt.close(fig)
+    print(f"ekijoka: wrote {out}/settling.md, settling.csv, settling_velocity.png, accuracy_cost.png")
