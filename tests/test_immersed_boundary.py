@@ -5,6 +5,7 @@ import pytest
 
 import ekijoka
 from ekijoka._foam import read_internal_field, time_dirs
+from ekijoka._settling import floating_case, immersion_history, run_tencate, tencate_reference
 from foamcase import BoxCase, deck_header, run_solver
 
 RHO_W = 1000.0
@@ -58,30 +59,60 @@ def test_sphere_split_between_two_ranks_gets_its_whole_load(tmp_path, foam_env):
 def test_light_sphere_floats_at_its_archimedes_immersion(tmp_path, foam_env):
     """Specific gravity 0.5, released under the surface: it rises, bobs and floats half
     immersed. The classic failure of explicit coupling (density ratio below 1); stable
-    here through the inner fluid momentum and the virtual-mass term."""
-    L, H, d, n = 0.06, 0.1, 0.02, 18   # d/h = 6
-    deck = (deck_header((0, 0, 0), (L, L, H), dt=1e-4) +
-            f"create_atoms 1 single 0.03 0.03 0.035 units box\nset atom 1 diameter {d} density 500\n"
-            + DECK_FOOTER)
-    props = 'deck "DEM/in.liggghts";\nimmersedBoundary { virtualMass 1.5; referenceDensity 1000; }\n'
-    # a liquid 100x more viscous than water damps the bobbing within the run; no
-    # surface tension, whose meniscus force (2 pi R sigma) would shift the balance by 20 %
-    case = BoxCase(tmp_path / "float", hi=(L, L, H), cells=(n, n, 30), deck=deck, dem_properties=props,
-                   end_time=1.2, write_interval=0.05, delta_t=1e-3, water_level=0.05, sigma=0.0,
-                   transport="water { transportModel Newtonian; nu 1e-4; rho 1000; }\n"
-                             "air { transportModel Newtonian; nu 1.48e-05; rho 1; }").write()
+    here through the inner fluid momentum and the virtual-mass term. The liquid is 100x
+    more viscous than water so that the bobbing dies within the run, and has no surface
+    tension, whose meniscus force (2 pi R sigma) would shift the balance by 20 %."""
+    n = 18                                           # d/h = 6
+    case = floating_case(tmp_path / "float", n, end_time=1.2)
     run_solver(case.root, foam_env)
-    tr = ekijoka.read_particles(case.root / "postProcessing/particles.csv").trajectory(1)
-    immersion = []
-    for t, path in time_dirs(case.root)[1:]:
-        alpha = read_internal_field(path / "alpha.water", n * n * 30).reshape(30, n, n)
-        level = alpha[:, 0, 0].sum() * H / 30          # water column in a far corner
-        z = tr["z"][np.argmin(np.abs(tr["time"] - t))]
-        immersion.append((level - (z - d / 2)) / d)
-    immersion = np.array(immersion)
-    early, late = immersion[2:10], immersion[-8:]   # 0.15-0.5 s and the last 0.4 s
+    hist = immersion_history(case.root, n)
+    early, late = hist[2:10, 1], hist[-8:, 1]        # 0.15-0.5 s and the last 0.4 s
     # at rest half immersed, within 5 % of the diameter (the acceptance bound)
     assert abs(late.mean() - 0.5) < 0.05, late
-    # bobbing decays, never grows
+    # the bobbing decays, never grows
     assert np.ptp(late) < 0.5 * np.ptp(early), (early, late)
-    assert tr["z"].max() < H and np.abs(tr["vz"]).max() < 1.0
+    tr = ekijoka.read_particles(case.root / "postProcessing/particles.csv").trajectory(1)
+    assert tr["z"].max() < 0.1 and np.abs(tr["vz"]).max() < 1.0
+
+
+def test_disk_in_2d_water_weighs_like_its_sphere(tmp_path, foam_env):
+    """2D: the fluid sees a disk of the mesh thickness, LIGGGHTS moves a sphere; the load
+    sent is scaled by m_sphere/m_disk, so the buoyancy sent is that of the sphere."""
+    t = 0.005
+    deck = (deck_header((0, 0, 0), (0.08, 0.08, t), periodic="f f p") +
+            "create_atoms 1 single 0.04 0.04 0.0025 units box\nset atom 1 diameter 0.02 density 2500\n"
+            "fix cfd all couple/cfd couple_every 1 mpi\nfix cfd2 all couple/cfd/force transfer_density yes\n")
+    props = 'deck "DEM/in.liggghts";\nimmersedBoundary { }\n'
+    case = BoxCase(tmp_path / "disk", hi=(0.08, 0.08, t), cells=(32, 32, 1), deck=deck,
+                   dem_properties=props, end_time=0.02, write_interval=0.02, delta_t=1e-3,
+                   g=(0.0, -9.81, 0.0), empty_z=True).write()
+    run_solver(case.root, foam_env)
+    F, _ = resting_loads(case)
+    sphere_buoyancy = RHO_W * np.pi / 6 * 0.02**3 * 9.81
+    # phiS holds the disk's area (ramp centred for a disk): at d/h = 8 the quadrature
+    # error is below 1 % (at d/h = 4 it is 1.5 %, more than for a sphere)
+    assert F[1] == pytest.approx(sphere_buoyancy, rel=0.01)
+    assert abs(F[0]) < 1e-6 * sphere_buoyancy
+
+
+def test_settling_is_the_same_on_two_ranks(tmp_path, foam_env):
+    """The E2 sphere at d/h = 4 for 0.1 s, serial and split between two ranks."""
+    runs = [run_tencate(tmp_path / f"np{n}", "E2", 4, 0.1, nprocs=n, env=foam_env, write=0.02)
+            for n in (1, 2)]
+    assert runs[0].z[-1] < 0.1275 - 1e-4              # it has moved
+    # linear solvers stop at 1e-7 (GAMG): positions agree far inside 1e-6 relative
+    np.testing.assert_allclose(runs[1].z, runs[0].z, rtol=1e-6)
+    np.testing.assert_allclose(runs[1].vz, runs[0].vz, rtol=1e-6, atol=1e-8)
+
+
+def test_coarse_ten_cate_e2_follows_the_experiment(tmp_path, foam_env):
+    """ten Cate et al. (2002) E2 (Re 4.1, density ratio 1.16) at d/h = 4 for 0.5 s,
+    against the digitised settling velocity (../shared/reference)."""
+    r = run_tencate(tmp_path / "E2", "E2", 4, 0.5, nprocs=2, env=foam_env)
+    # measured 6.9 % rms (d/h = 6: 4.0 %); 10 % leaves room for the digitisation (a few %)
+    # and the coarse mesh, and fails for a sphere without the fluid's drag or added mass
+    assert r.velocity_error() < 0.10
+    ref = tencate_reference("E2", "velocity")
+    inside = ref[ref[:, 0] <= 0.5]
+    v = np.interp(inside[:, 0], r.t, r.vz)
+    np.testing.assert_allclose(v, inside[:, 1], rtol=0.15)

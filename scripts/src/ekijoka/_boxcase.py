@@ -68,6 +68,7 @@ class BoxCase:
     # PCG converges where GAMG stalls on a near-hydrostatic start; GAMG for big meshes
     pressure_solver: str = "solver PCG; preconditioner DIC; tolerance 1e-9; relTol 0;"
     sigma: float = 0.07
+    empty_z: bool = False       # 2D: front and back (z) empty, one cell thick
     water_level: float = None   # water below this z (setFields), air above; None: all water
     transport: str = ("water { transportModel Newtonian; nu 1e-06; rho 1000; }\n"
                       "air { transportModel Newtonian; nu 1.48e-05; rho 1; }")
@@ -81,10 +82,13 @@ class BoxCase:
         verts = [(lo[0], lo[1], lo[2]), (hi[0], lo[1], lo[2]), (hi[0], hi[1], lo[2]), (lo[0], hi[1], lo[2]),
                  (lo[0], lo[1], hi[2]), (hi[0], lo[1], hi[2]), (hi[0], hi[1], hi[2]), (lo[0], hi[1], hi[2])]
         vtext = " ".join("(%r %r %r)" % v for v in verts)
+        walls_z = "" if self.empty_z else "(0 3 2 1) (4 5 6 7)"
+        empty = "frontAndBack { type empty; faces ((0 3 2 1) (4 5 6 7)); }" if self.empty_z else ""
         foam_file(r / "system/blockMeshDict", f"""scale 1;
 vertices ({vtext});
 blocks (hex (0 1 2 3 4 5 6 7) ({nx} {ny} {nz}) simpleGrading (1 1 1));
-boundary (walls {{ type wall; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2) (0 3 2 1) (4 5 6 7)); }});
+boundary (walls {{ type wall; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2) {walls_z}); }}
+{empty});
 """)
         foam_file(r / "system/controlDict", f"""application interIbDemFoam;
 startFrom startTime; startTime 0; stopAt endTime; endTime {self.end_time!r};
@@ -127,13 +131,15 @@ regions (boxToCell {{ box (-1e3 -1e3 -1e3) (1e3 1e3 {self.water_level!r}); field
                   cls="uniformDimensionedVectorField")
         if self.dem_properties is not None:
             foam_file(r / "constant/demProperties", self.dem_properties)
-        walls = "boundaryField { walls { type %s; } }\n"
+        walls = "boundaryField { walls { type %s; } frontAndBack { type empty; } }\n" if self.empty_z \
+            else "boundaryField { walls { type %s; } }\n"
         foam_file(r / "0/alpha.water", "dimensions [0 0 0 0 0 0 0];\ninternalField uniform %d;\n"
                   % (1 if self.water else 0) + walls % "zeroGradient", cls="volScalarField")
         foam_file(r / "0/U", "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
                   + walls % "noSlip", cls="volVectorField")
         foam_file(r / "0/p_rgh", "dimensions [1 -1 -2 0 0 0 0];\ninternalField uniform 0;\n"
-                  "boundaryField { walls { type fixedFluxPressure; value uniform 0; } }\n",
+                  "boundaryField { walls { type fixedFluxPressure; value uniform 0; } %s}\n"
+                  % ("frontAndBack { type empty; } " if self.empty_z else ""),
                   cls="volScalarField")
         (r / "DEM").mkdir(exist_ok=True)
         (r / "DEM/in.liggghts").write_text(self.deck)
