@@ -183,7 +183,7 @@ def plot_heaps(rows, out):
             xs = np.array([fit.x.min(), fit.x.max()])
             ax.plot(xs * mm, (fit.slope * xs + fit.intercept + floor_top) * mm, "r-", lw=1.5)
         ax.set(xlim=(x0 - 2, x1 + 2), ylim=(-1, ymax), aspect="equal", xlabel="x [mm]", ylabel="y [mm]")
-        ax.set_title(f"case {r['case']}: Cn {r['Cn']:.0e}, Ks {r['Ks']:.0e}, Cs {r['Cs']:.0e}, μ {r['mu']:g}"
+        ax.set_title(f"case {r['case']} (run {r['seed']}): Cn {r['Cn']:.0e}, Ks {r['Ks']:.0e}, Cs {r['Cs']:.0e}, μ {r['mu']:g}"
                      f" — {r['left']:.1f}° / {r['right']:.1f}° (mean {r['mean']:.1f}°)", fontsize=8.5)
         ax.tick_params(labelsize=7)
     for ax in axes.flat[len(rows):]:
