@@ -96,3 +96,19 @@ def test_deck_without_coupling_fix(tmp_path, foam_env):
 def test_deck_without_atom_map(tmp_path, foam_env):
     c = case(tmp_path, deck=GOOD_DECK.replace("atom_modify map array\n", ""))
     expect_error(c, foam_env, "in.liggghts", "atom_modify", "map array")
+
+
+def test_unknown_ib_force_method(tmp_path, foam_env):
+    c = case(tmp_path, dem_properties=GOOD_PROPS + "immersedBoundary { force drag; }\n")
+    expect_error(c, foam_env, "constant/demProperties", "immersedBoundary.force", "drag",
+                 "momentumExchange surfaceTraction")
+
+
+def test_probe_inside_the_forcing_band(tmp_path, foam_env):
+    c = case(tmp_path, dem_properties=GOOD_PROPS + "immersedBoundary { forcingBand 1; probeDistance 1; }\n")
+    expect_error(c, foam_env, "immersedBoundary.probeDistance", "outside the forcing band")
+
+
+def test_virtual_mass_without_reference_density(tmp_path, foam_env):
+    c = case(tmp_path, dem_properties=GOOD_PROPS + "immersedBoundary { virtualMass 1.5; }\n")
+    expect_error(c, foam_env, "immersedBoundary.referenceDensity", "missing", "referenceDensity 1000;")

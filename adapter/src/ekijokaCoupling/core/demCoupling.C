@@ -109,7 +109,8 @@ void Foam::ekijoka::demCoupling::read(const dictionary& dict)
                 "write immersedBoundary { force momentumExchange; }"
             );
         }
-        ibDict_.reset(new dictionary(dict.subDict("immersedBoundary")));
+        // keep the whole dictionary, so that messages name "immersedBoundary.key"
+        ibDict_.reset(new dictionary(dict));
     }
 
     dem_.reset(new liggghtsDriver(deck, caseDir/"log.liggghts"));

@@ -74,7 +74,7 @@ class demCoupling
         autoPtr<particleExchange> exchange_;
         autoPtr<prescribedLoad> load_;
         autoPtr<particleWriter> writer_;
-        autoPtr<dictionary> ibDict_;
+        autoPtr<dictionary> ibDict_;    //!< demProperties, when it has an IB
         immersedBoundary* ib_;
         scalar addedDensity_;      //!< virtual-mass density C_V rho_ref
         vectorField acceleration_; //!< over the last coupling interval
@@ -115,7 +115,10 @@ public:
         stepTimes& times() { return times_; }
 
         //- The immersedBoundary sub-dictionary, or nullptr (IB off)
-        const dictionary* ibDict() const { return ibDict_.get(); }
+        const dictionary* ibDict() const
+        {
+            return ibDict_.valid() ? &ibDict_->subDict("immersedBoundary") : nullptr;
+        }
 
         const fileName& dictFile() const { return dictFile_; }
 

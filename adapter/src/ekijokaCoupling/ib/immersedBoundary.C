@@ -94,7 +94,7 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
             dictFile, "immersedBoundary.probeDistance",
             "the probe (" + Foam::name(probe_) + " cells) must lie outside the "
             "forcing band (" + Foam::name(band_) + " cells)",
-            "set probeDistance larger than forcingBand, e.g. forcingBand 1; probeDistance 1.5;"
+            "set probeDistance larger than forcingBand (defaults: 0.5 and 1)"
         );
     }
 
