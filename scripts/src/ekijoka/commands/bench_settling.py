@@ -5,6 +5,7 @@ choice) and the floating sphere of specific gravity 0.5, then writes OUTDIR/sett
 OUTDIR/settling.csv, OUTDIR/settling_velocity.png (velocity against time with the
 experiment) and OUTDIR/accuracy_cost.png (error against wall time)."""
 import csv
+import itertools
 import subprocess
 from pathlib import Path
 
@@ -23,6 +24,8 @@ def add_parser(sub):
     p.add_argument("--end-time", type=float, default=0.6, help="settling time simulated [s]")
     p.add_argument("--float-res", nargs="*", type=int, default=[12, 18, 24],
                    help="cells across the floating-sphere box (default 12 18 24; none to skip)")
+    p.add_argument("--force", nargs="+", default=["momentumExchange"],
+                   help="IB load methods compared (momentumExchange surfaceTraction)")
     p.add_argument("-np", type=int, default=2, help="MPI ranks (default 2)")
 
 
@@ -44,17 +47,18 @@ def run(args):
     out.mkdir(parents=True, exist_ok=True)
     env = foam_env()
     rows, results = [], []
-    for case in args.cases:
-        for res in args.res:
-            r = run_tencate(out / f"tenCate_{case}_res{res:g}", case, res, args.end_time,
-                            nprocs=args.np, env=env)
-            results.append(r)
-            u_exp = tencate_fluid(case)["u_inf"]
-            rows.append(dict(test=f"tenCate {case}", resolution=f"d/h={res:g}",
-                             error=r.velocity_error(), error_kind="rms(v - v_exp)/max|v_exp|",
-                             extra=f"max speed {r.terminal_velocity():.4f} m/s (exp. terminal {u_exp})",
-                             wall_s=r.wall))
-            print(rows[-1])
+    for case, res, force in itertools.product(args.cases, args.res, args.force):
+        tag = "" if force == "momentumExchange" else f" ({force})"
+        r = run_tencate(out / f"tenCate_{case}_res{res:g}_{force}", case, res, args.end_time,
+                        nprocs=args.np, env=env, ib=f"force {force};")
+        r.case_label = case + tag
+        results.append(r)
+        u_exp = tencate_fluid(case)["u_inf"]
+        rows.append(dict(test=f"tenCate {case}{tag}", resolution=f"d/h={res:g}",
+                         error=r.velocity_error(), error_kind="rms(v - v_exp)/max|v_exp|",
+                         extra=f"max speed {r.terminal_velocity():.4f} m/s (exp. terminal {u_exp})",
+                         wall_s=r.wall))
+        print(rows[-1])
     for n in args.float_res:
         c = floating_case(out / f"floating_n{n}", n)
         start = time.perf_counter()
@@ -83,7 +87,7 @@ def run(args):
             ref = tencate_reference(case, "velocity")
             ax.plot(ref[:, 0], -ref[:, 1], "k.", ms=4, label=f"{case} experiment")
         for r in results:
-            ax.plot(r.t, -r.vz, label=f"{r.case} d/h={r.res:g}")
+            ax.plot(r.t, -r.vz, label=f"{r.case_label} d/h={r.res:g}")
         ax.set(xlabel="t [s]", ylabel="settling velocity [m/s]", xlim=(0, args.end_time),
                title="ten Cate et al. (2002) settling sphere")
         ax.legend(fontsize=8)
