@@ -1,0 +1,71 @@
+"""ekijoka heights CASE_DIR [CASE_DIR ...]: each particle's centre height (along -g)
+against time, one panel per run, with the particle radius and an optional water level
+marked → plots/heights.png of the first run (or --out)."""
+import re
+from pathlib import Path
+
+import numpy as np
+
+from .._errors import EkijokaError
+from .._particles import read_particles
+
+
+def add_parser(sub):
+    p = sub.add_parser("heights", help="particle heights against time, one panel per run")
+    p.add_argument("case_dirs", nargs="+", metavar="CASE_DIR")
+    p.add_argument("--level", type=float, help="still water level [m], drawn as a line")
+    p.add_argument("--out", help="the PNG (default CASE_DIR/plots/heights.png of the first run)")
+
+
+def vertical_axis(case: Path) -> int:
+    """The axis along which constant/g points (0, 1 or 2): 'up' is against it."""
+    path = case / "constant" / "g"
+    if not path.is_file():
+        raise EkijokaError(f"{path}: not found (is {case} a case folder?)")
+    m = re.search(r"value\s*\(([^)]*)\)", path.read_text())
+    if not m:
+        raise EkijokaError(f"{path}: no 'value (gx gy gz);' entry")
+    g = np.array(m.group(1).split(), dtype=float)
+    if not np.any(g):
+        raise EkijokaError(f"{path}: gravity is zero, so there is no 'height'")
+    return int(np.argmax(np.abs(g)))
+
+
+def heights(case) -> dict:
+    """{id: (time, height of the centre, radius)} of a run, height along -g."""
+    case = Path(case)
+    axis = "xyz"[vertical_axis(case)]
+    history = read_particles(case / "postProcessing" / "particles.csv")
+    out = {}
+    for pid in history.ids:
+        tr = history.trajectory(pid)
+        out[int(pid)] = (tr["time"], tr[axis], tr["radius"][0])
+    return out
+
+
+def run(args):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    cases = [Path(c) for c in args.case_dirs]
+    fig, axes = plt.subplots(1, len(cases), figsize=(5.5 * len(cases), 4), squeeze=False, sharey=True)
+    for ax, case in zip(axes.flat, cases):
+        runs = heights(case)
+        for pid, (t, y, r) in runs.items():
+            ax.plot(t, y, lw=1, label=f"particle {pid}")
+        if runs:
+            r = next(iter(runs.values()))[2]
+            ax.axhline(r, color="0.5", lw=0.8, ls=":", label="resting on the floor (y = R)")
+        if args.level is not None:
+            ax.axhline(args.level, color="#3b7dd8", lw=1, ls="--", label="still water level")
+        ax.set(xlabel="time [s]", title=case.resolve().name)
+    axes.flat[0].set_ylabel("centre height [m]")
+    axes.flat[0].legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    out = Path(args.out) if args.out else cases[0] / "plots" / "heights.png"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    print(f"ekijoka: wrote {out}")
