@@ -145,10 +145,12 @@ Foam::scalar Foam::ekijoka::immersedBoundary::rampCentre(const scalar R) const
         return Foam::sqrt(max(sqr(R) - sqr(w)/3, sqr(0.1*R)));
     }
     scalar rho = R;
-    for (int i = 0; i < 50; ++i)
+    for (int i = 0; i < 30; ++i)
     {
-        const scalar res = pow3(rho) + rho*sqr(w) - pow3(R);
-        rho -= res/(3*sqr(rho) + sqr(w));
+        const scalar step =
+            (pow3(rho) + rho*sqr(w) - pow3(R))/(3*sqr(rho) + sqr(w));
+        rho -= step;
+        if (mag(step) < 1e-14*R) break;
     }
     return rho;
 }
@@ -157,10 +159,11 @@ Foam::scalar Foam::ekijoka::immersedBoundary::rampCentre(const scalar R) const
 Foam::scalar Foam::ekijoka::immersedBoundary::solidFraction
 (
     const scalar d,
-    const scalar R
+    const scalar R,
+    const scalar centre
 ) const
 {
-    const scalar shifted = d + R - rampCentre(R);
+    const scalar shifted = d + R - centre;
     return min(max(0.5*(1 - shifted/(width_*h_)), 0.0), 1.0);
 }
 
@@ -211,10 +214,16 @@ void Foam::ekijoka::immersedBoundary::locateCells()
     probeCell_.clear();
     probePoint_.clear();
 
+    scalarField centre(cloud_.size());
+    forAll(centre, p)
+    {
+        centre[p] = rampCentre(cloud_.radius[p]);
+    }
     for (const label c : cells_)
     {
         const scalar d = dist_[c];
-        phiS_[c] = solidFraction(d, cloud_.radius[nearest_[c]]);
+        const label k = nearest_[c];
+        phiS_[c] = solidFraction(d, cloud_.radius[k], centre[k]);
         if (d < band_*h_)
         {
             forcing_.append(c);

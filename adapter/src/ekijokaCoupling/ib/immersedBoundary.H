@@ -144,8 +144,10 @@ private:
         //- Radius at which phiS = 1/2, so that phiS holds the particle volume
         scalar rampCentre(const scalar R) const;
 
-        //- phiS at signed distance d from the surface of a particle of radius R
-        scalar solidFraction(const scalar d, const scalar R) const;
+        //- phiS at signed distance d from the surface of a particle of
+        //  radius R whose ramp is centred at radius centre (rampCentre(R))
+        scalar solidFraction(const scalar d, const scalar R, const scalar centre)
+            const;
         void locateCells();
         void innerMomentum(const volScalarField& rho, const volVectorField& U,
             vectorField& P, vectorField& L) const;
