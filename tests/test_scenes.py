@@ -45,12 +45,12 @@ def drop_case(root):
 
 
 def read_dump(path):
-    """{step: (ids, x, y)} from a LIGGGHTS custom dump of id x y."""
+    """{step: rows} of a LIGGGHTS custom dump (columns as dumped: here id x y)."""
     lines = path.read_text().splitlines()
     frames, i = {}, 0
     while i < len(lines):
         step, n = int(lines[i + 1]), int(lines[i + 3])
-        rows = np.array([l.split() for l in lines[i + 9:i + 9 + n]], dtype=float).reshape(n, 3)
+        rows = np.array([l.split() for l in lines[i + 9:i + 9 + n]], dtype=float).reshape(n, -1)
         frames[step] = rows
         i += 9 + n
     return frames

@@ -59,7 +59,7 @@ def run(args):
             r = next(iter(runs.values()))[2]
             ax.axhline(r, color="0.5", lw=0.8, ls=":", label="resting on the floor (y = R)")
         if args.level is not None:
-            ax.axhline(args.level, color="#3b7dd8", lw=1, ls="--", label="still water level")
+            ax.axhline(args.level, color="#3b7dd8", lw=1, ls="--", label="water level at t = 0")
         ax.set(xlabel="time [s]", title=case.resolve().name)
     axes.flat[0].set_ylabel("centre height [m]")
     axes.flat[0].legend(fontsize=7, loc="best")
