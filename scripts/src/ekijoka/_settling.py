@@ -54,15 +54,17 @@ def tencate_reference(case: str, what: str) -> np.ndarray:
     return data[np.argsort(data[:, 0])]
 
 
-def tencate_case(root, case="E2", res=6, end_time=0.5, dt=2e-3, write=0.02, nprocs=1, ib=""):
-    """A BoxCase of ten Cate's experiment at d_p/h = res."""
+def tencate_case(root, case="E2", res=6, end_time=0.5, dt=2e-3, write=0.02, nprocs=1, ib="",
+                 shift=0.0):
+    """A BoxCase of ten Cate's experiment at d_p/h = res; shift moves the sphere off the
+    box axis by shift * h in x and y (to test how the grid alignment matters)."""
     fluid = tencate_fluid(case)
     h = D_P / res
     cells = (round(BOX[0] / h), round(BOX[1] / h), round(BOX[2] / h))
     deck = (deck_header((0, 0, 0), BOX, dt=1e-4)
             + "fix floor all wall/gran model hooke/stiffness tangential history "
               "primitive type 1 zplane 0.0 absolute_damping on\n"
-            + f"create_atoms 1 single 0.05 0.05 {Z0} units box\n"
+            + f"create_atoms 1 single {0.05 + shift * h!r} {0.05 + shift * h!r} {Z0} units box\n"
               f"set atom 1 diameter {D_P} density {RHO_P}\n" + DECK_FOOTER)
     props = ('deck "DEM/in.liggghts";\nimmersedBoundary { virtualMass 1.5; referenceDensity %r; %s }\n'
              % (fluid["rho"], ib))
