@@ -238,7 +238,7 @@ void Foam::ekijoka::demCoupling::printActiveParts() const
         << cloud_.size() << " particles, dt " << demTimeStep_ << " s)"
         << ", exchange " << exchange_->type()
         << " every " << couplingInterval_ << " CFD step(s)"
-        << ", loads ";
+        << ", prescribed load ";
     if (load_.valid()) load_->print(Info);
     else Info<< "none";
     Info<< ", IB " << (ibDict_.valid() ? "on" : "off") << endl;

@@ -36,6 +36,6 @@ void Foam::ekijoka::prescribedLoad::addTo
 
 void Foam::ekijoka::prescribedLoad::print(Ostream& os) const
 {
-    os  << "prescribed load: weightFactor " << weightFactor_
+    os  << "weightFactor " << weightFactor_
         << ", force " << force_ << " N, torque " << torque_ << " N m";
 }
