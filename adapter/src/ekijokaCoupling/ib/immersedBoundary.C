@@ -53,8 +53,7 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
     nearest_(active_ ? mesh.nCells() : 0, -1),
     dist_(active_ ? mesh.nCells() : 0, GREAT),
     impulseTime_(0),
-    lastSlip_(0),
-    debugLoads_(getenv("EKIJOKA_DEBUG_IB") != nullptr)
+    lastSlip_(0)
 {
     if (!active_) return;
 
@@ -385,17 +384,6 @@ void Foam::ekijoka::immersedBoundary::computeLoads
             const vector fc = -f_[c]*V[c] - phiS_[c]*rho[c]*V[c]*g;
             F[k] += fc;
             T[k] += r ^ fc;
-        }
-        if (debugLoads_)
-        {
-            vectorField sf(n, Zero), sb(n, Zero);
-            for (const label c : cells_)
-            {
-                sf[nearest_[c]] -= f_[c]*mesh_.V()[c];
-                sb[nearest_[c]] -= phiS_[c]*rho[c]*mesh_.V()[c]*g;
-            }
-            Pout<< "IBDEBUG -sumfV " << sf << " dPdt " << (P - momentum0_)/dt
-                << " buoy " << sb << endl;
         }
         F += (P - momentum0_)/dt;
         T += (L - angMomentum0_)/dt;

@@ -134,7 +134,6 @@ private:
         scalar impulseTime_;
         labelList ids_;                 //!< cloud ids the arrays belong to
         scalar lastSlip_;
-        bool debugLoads_;               //!< EKIJOKA_DEBUG_IB set: print parts
 
 
     // Private member functions
