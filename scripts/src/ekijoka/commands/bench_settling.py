@@ -26,6 +26,7 @@ def add_parser(sub):
                    help="cells across the floating-sphere box (default 12 18 24; none to skip)")
     p.add_argument("--force", nargs="+", default=["momentumExchange"],
                    help="IB load methods compared (momentumExchange surfaceTraction)")
+    p.add_argument("--ib", default="", help='extra immersedBoundary entries, e.g. "forcingBand 0.25;"')
     p.add_argument("-np", type=int, default=2, help="MPI ranks (default 2)")
 
 
@@ -50,7 +51,7 @@ def run(args):
     for case, res, force in itertools.product(args.cases, args.res, args.force):
         tag = "" if force == "momentumExchange" else f" ({force})"
         r = run_tencate(out / f"tenCate_{case}_res{res:g}_{force}", case, res, args.end_time,
-                        nprocs=args.np, env=env, ib=f"force {force};")
+                        nprocs=args.np, env=env, ib=f"force {force}; {args.ib}")
         r.case_label = case + tag
         results.append(r)
         u_exp = tencate_fluid(case)["u_inf"]
