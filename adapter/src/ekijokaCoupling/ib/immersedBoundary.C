@@ -270,7 +270,12 @@ void Foam::ekijoka::immersedBoundary::update
 )
 {
     if (!active_) return;
-    locateCells();
+    // Between coupling steps the particles have not moved: keep their cells
+    if (ids_ != cloud_.id || located_ != cloud_.position)
+    {
+        locateCells();
+        located_ = cloud_.position;
+    }
     if (ids_ != cloud_.id)
     {
         // New (or first) set of particles: start the load averages afresh

@@ -133,6 +133,7 @@ private:
         vectorField impulse_, angImpulse_;
         scalar impulseTime_;
         labelList ids_;                 //!< cloud ids the arrays belong to
+        vectorField located_;           //!< positions the cells were found for
         scalar lastSlip_;
 
 
