@@ -100,9 +100,11 @@ def test_settling_is_the_same_on_two_ranks(tmp_path, foam_env):
     runs = [run_tencate(tmp_path / f"np{n}", "E2", 4, 0.1, nprocs=n, env=foam_env, write=0.02)
             for n in (1, 2)]
     assert runs[0].z[-1] < 0.1275 - 1e-4              # it has moved
-    # linear solvers stop at 1e-7 (GAMG): positions agree far inside 1e-6 relative
+    # linear solvers stop at 1e-7 (GAMG, whose agglomeration differs on two ranks):
+    # positions agree inside 1e-6 relative; velocities, a step's difference of them, to
+    # a few 1e-6 (3e-6 measured with the quarter-cell band), so 1e-5
     np.testing.assert_allclose(runs[1].z, runs[0].z, rtol=1e-6)
-    np.testing.assert_allclose(runs[1].vz, runs[0].vz, rtol=1e-6, atol=1e-8)
+    np.testing.assert_allclose(runs[1].vz, runs[0].vz, rtol=1e-5, atol=1e-8)
 
 
 def test_coarse_ten_cate_e2_follows_the_experiment(tmp_path, foam_env):

@@ -101,6 +101,26 @@ class SettlingResult:
         """Largest settling speed reached (the plateau, before the bottom slows it)."""
         return float(-self.vz.min())
 
+    def terminal_error(self):
+        """Relative error of the largest settling speed against the experiment's largest
+        speed over the same time (so a run stopped before the plateau is not penalised for
+        the part of the acceleration the experiment had not finished either)."""
+        ref = tencate_reference(self.case, "velocity")
+        v_exp = -ref[ref[:, 0] <= self.t.max(), 1].min()
+        return float((self.terminal_velocity() - v_exp) / v_exp)
+
+    def gap_time_error(self, gap=1.0):
+        """Relative error of the time at which the gap to the bottom falls to `gap` d_p
+        (the approach to the bottom), or nan if the run stopped before it."""
+        ref = tencate_reference(self.case, "gap")
+        t_sim = self.arrival_time(gap)
+        below = np.nonzero(ref[:, 1] < gap)[0]
+        if np.isnan(t_sim) or not below.size:
+            return np.nan
+        i = below[0]
+        t_exp = np.interp(gap, ref[i - 1:i + 1, 1][::-1], ref[i - 1:i + 1, 0][::-1])
+        return float((t_sim - t_exp) / t_exp)
+
     def arrival_time(self, gap=0.1):
         """Time the gap to the bottom falls below `gap` d_p, or nan."""
         g = (self.z - D_P / 2) / D_P

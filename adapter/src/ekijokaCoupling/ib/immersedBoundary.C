@@ -75,7 +75,7 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
             "use one of: momentumExchange surfaceTraction"
         );
     }
-    band_ = readOptional<scalar>(d, "forcingBand", 0.5, dictFile);
+    band_ = readOptional<scalar>(d, "forcingBand", 0.25, dictFile);
     probe_ = readOptional<scalar>(d, "probeDistance", 1.0, dictFile);
     width_ = readOptional<scalar>(d, "solidWidth", 1.0, dictFile);
     virtualMass_ = readOptional<scalar>(d, "virtualMass", 0.0, dictFile);
@@ -93,7 +93,7 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
             dictFile, "immersedBoundary.probeDistance",
             "the probe (" + Foam::name(probe_) + " cells) must lie outside the "
             "forcing band (" + Foam::name(band_) + " cells)",
-            "set probeDistance larger than forcingBand (defaults: 0.5 and 1)"
+            "set probeDistance larger than forcingBand (defaults: 0.25 and 1)"
         );
     }
 

@@ -48,7 +48,7 @@ Usage
     immersedBoundary
     {
         force           momentumExchange;   // or surfaceTraction
-        forcingBand     0.5;    // forcing cells reach d < band (cells)
+        forcingBand     0.25;   // forcing cells reach d < band (cells)
         probeDistance   1;      // l, from the surface (cells)
         solidWidth      1;      // w of phiS on each side (cells)
         virtualMass     1.5;    // C_V (optional; 0 = off)
@@ -59,7 +59,7 @@ Usage
     | key           | meaning                               | default |
     |---------------|---------------------------------------|---------|
     | force         | momentumExchange or surfaceTraction   | momentumExchange |
-    | forcingBand   | outer edge of the forcing band [cells]| 0.5     |
+    | forcingBand   | outer edge of the forcing band [cells]| 0.25    |
     | probeDistance | probe distance from surface [cells]   | 1       |
 
     The defaults come from the ten Cate E2 settling sphere at d/h = 6: a band

@@ -57,7 +57,9 @@ def run(args):
         u_exp = tencate_fluid(case)["u_inf"]
         rows.append(dict(test=f"tenCate {case}{tag}", resolution=f"d/h={res:g}",
                          error=r.velocity_error(), error_kind="rms(v - v_exp)/max|v_exp|",
-                         extra=f"max speed {r.terminal_velocity():.4f} m/s (exp. terminal {u_exp})",
+                         extra=f"max speed {r.terminal_velocity():.4f} m/s, {r.terminal_error():+.1%} "
+                               f"vs the experiment's max over the run (u_inf {u_exp}); time to gap 1 d: "
+                               + ("not reached" if np.isnan(r.gap_time_error()) else f"{r.gap_time_error():+.1%}"),
                          wall_s=r.wall))
         print(rows[-1])
     for n in args.float_res:
