@@ -128,12 +128,20 @@ class SettlingResult:
         return float(self.t[below[0]]) if below.size else np.nan
 
 
-def run_tencate(root, case="E2", res=6, end_time=0.5, nprocs=1, env=None, **kw) -> SettlingResult:
-    c = tencate_case(Path(root), case, res, end_time, nprocs=nprocs, **kw)
-    start = time.perf_counter()
-    run_solver(c.root, env, nprocs=nprocs)
-    wall = time.perf_counter() - start
-    tr = read_particles(c.root / "postProcessing/particles.csv").trajectory(1)
+def run_tencate(root, case="E2", res=6, end_time=0.5, nprocs=1, env=None, reuse=False,
+                **kw) -> SettlingResult:
+    """Run the case (or, with reuse, read a finished run of the same set-up in root: a
+    benchmark interrupted halfway need not repeat the runs it has)."""
+    root = Path(root)
+    stamp = root / "wall_time"
+    setup = f"{case} {res!r} {end_time!r} {nprocs} {sorted(kw.items())!r}"
+    if not (reuse and stamp.is_file() and stamp.read_text().split("\n", 1)[-1] == setup):
+        c = tencate_case(root, case, res, end_time, nprocs=nprocs, **kw)
+        start = time.perf_counter()
+        run_solver(c.root, env, nprocs=nprocs)
+        stamp.write_text(f"{time.perf_counter() - start!r}\n{setup}")
+    tr = read_particles(root / "postProcessing/particles.csv").trajectory(1)
+    wall = float(stamp.read_text().split("\n", 1)[0])
     return SettlingResult(case, res, tr["time"], tr["z"], tr["vz"], wall)
 
 

@@ -2,8 +2,9 @@
 
 Runs the ten Cate et al. (2002) settling sphere (cases and resolutions d/h of your
 choice) and the floating sphere of specific gravity 0.5, then writes OUTDIR/settling.md,
-OUTDIR/settling.csv, OUTDIR/settling_velocity.png (velocity against time with the
-experiment) and OUTDIR/accuracy_cost.png (error against wall time)."""
+OUTDIR/settling.csv, OUTDIR/settling_velocity.png and settling_gap.png (velocity and
+gap to the bottom against time, with the experiment) and OUTDIR/accuracy_cost.png (error
+against wall time). --reuse reads the settling runs already finished in OUTDIR."""
 import csv
 import itertools
 import subprocess
@@ -12,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from .._cases import repo_root
-from .._settling import FLOAT, floating_case, immersion_history, run_tencate, tencate_fluid, tencate_reference
+from .._settling import D_P, FLOAT, floating_case, immersion_history, run_tencate, tencate_fluid, tencate_reference
 from .._boxcase import run_solver
 
 
@@ -28,6 +29,7 @@ def add_parser(sub):
                    help="IB load methods compared (momentumExchange surfaceTraction)")
     p.add_argument("--ib", default="", help='extra immersedBoundary entries, e.g. "forcingBand 0.25;"')
     p.add_argument("-np", type=int, default=2, help="MPI ranks (default 2)")
+    p.add_argument("--reuse", action="store_true", help="read settling runs already finished in OUTDIR")
 
 
 def foam_env():
@@ -51,7 +53,7 @@ def run(args):
     for case, res, force in itertools.product(args.cases, args.res, args.force):
         tag = "" if force == "momentumExchange" else f" ({force})"
         r = run_tencate(out / f"tenCate_{case}_res{res:g}_{force}", case, res, args.end_time,
-                        nprocs=args.np, env=env, ib=f"force {force}; {args.ib}")
+                        nprocs=args.np, env=env, ib=f"force {force}; {args.ib}", reuse=args.reuse)
         r.case_label = case + tag
         results.append(r)
         u_exp = tencate_fluid(case)["u_inf"]
@@ -97,6 +99,18 @@ def run(args):
         fig.tight_layout()
         fig.savefig(out / "settling_velocity.png", dpi=120)
         plt.close(fig)
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for case in args.cases:
+            ref = tencate_reference(case, "gap")
+            ax.plot(ref[:, 0], ref[:, 1], "k.", ms=4, label=f"{case} experiment")
+        for r in results:
+            ax.plot(r.t, (r.z - D_P / 2) / D_P, label=f"{r.case_label} d/h={r.res:g}")
+        ax.set(xlabel="t [s]", ylabel="gap to the bottom / d_p", xlim=(0, args.end_time),
+               title="ten Cate et al. (2002) settling sphere")
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(out / "settling_gap.png", dpi=120)
+        plt.close(fig)
     fig, ax = plt.subplots(figsize=(6, 4))
     for test in sorted({r["test"] for r in rows}):
         sel = [r for r in rows if r["test"] == test]
@@ -108,4 +122,5 @@ def run(args):
     fig.tight_layout()
     fig.savefig(out / "accuracy_cost.png", dpi=120)
     plt.close(fig)
-    print(f"ekijoka: wrote {out}/settling.md, settling.csv, settling_velocity.png, accuracy_cost.png")
+    print(f"ekijoka: wrote {out}/settling.md, settling.csv, settling_velocity.png, settling_gap.png, "
+          "accuracy_cost.png")
