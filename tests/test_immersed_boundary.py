@@ -96,13 +96,18 @@ def test_disk_in_2d_water_weighs_like_its_sphere(tmp_path, foam_env):
 
 
 def test_settling_is_the_same_on_two_ranks(tmp_path, foam_env):
-    """The E2 sphere at d/h = 4 for 0.1 s, serial and split between two ranks."""
-    runs = [run_tencate(tmp_path / f"np{n}", "E2", 4, 0.1, nprocs=n, env=foam_env, write=0.02)
+    """The E2 sphere at d/h = 4 for 0.1 s, serial and cut in half by a processor boundary
+    through its centre (x): forcing cells whose probe lies on the other rank, and faces
+    between forcing cells on two ranks. Measured 2e-8 (z) and 4e-6 (vz) relative; with
+    the surface velocity for off-rank probes and the forcing not refreshed in the
+    processor patches of HbyA, 3e-5 and 2e-3."""
+    runs = [run_tencate(tmp_path / f"np{n}", "E2", 4, 0.1, nprocs=n, env=foam_env, write=0.02,
+                        decomposition=(n, 1, 1))
             for n in (1, 2)]
     assert runs[0].z[-1] < 0.1275 - 1e-4              # it has moved
     # linear solvers stop at 1e-7 (GAMG, whose agglomeration differs on two ranks):
     # positions agree inside 1e-6 relative; velocities, a step's difference of them, to
-    # a few 1e-6 (3e-6 measured with the quarter-cell band), so 1e-5
+    # a few 1e-6 (4e-6 measured), so 1e-5; the old faults gave 3e-5 and 2e-3
     np.testing.assert_allclose(runs[1].z, runs[0].z, rtol=1e-6)
     np.testing.assert_allclose(runs[1].vz, runs[0].vz, rtol=1e-5, atol=1e-8)
 

@@ -55,9 +55,10 @@ def tencate_reference(case: str, what: str) -> np.ndarray:
 
 
 def tencate_case(root, case="E2", res=6, end_time=0.5, dt=2e-3, write=0.02, nprocs=1, ib="",
-                 shift=0.0):
+                 shift=0.0, decomposition=None):
     """A BoxCase of ten Cate's experiment at d_p/h = res; shift moves the sphere off the
-    box axis by shift * h in x and y (to test how the grid alignment matters)."""
+    box axis by shift * h in x and y (to test how the grid alignment matters);
+    decomposition (nx, ny, nz) defaults to nprocs slabs along z (the fall)."""
     fluid = tencate_fluid(case)
     h = D_P / res
     cells = (round(BOX[0] / h), round(BOX[1] / h), round(BOX[2] / h))
@@ -72,7 +73,7 @@ def tencate_case(root, case="E2", res=6, end_time=0.5, dt=2e-3, write=0.02, npro
                  "air { transportModel Newtonian; nu 1.48e-05; rho 1; }")
     return BoxCase(root, hi=BOX, cells=cells, deck=deck, dem_properties=props, end_time=end_time,
                    write_interval=write, delta_t=dt, transport=transport, pressure_solver=GAMG,
-                   decomposition=(1, 1, nprocs)).write()
+                   decomposition=decomposition or (1, 1, nprocs)).write()
 
 
 @dataclass

@@ -20,7 +20,7 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
     cloud_(cloud),
     active_(dict != nullptr),
     method_(forceMethod::momentumExchange),
-    band_(0.5),
+    band_(0.25),
     probe_(1.0),
     width_(1),
     h_(0),
@@ -52,6 +52,7 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
     ),
     nearest_(active_ ? mesh.nCells() : 0, -1),
     dist_(active_ ? mesh.nCells() : 0, GREAT),
+    nRequests_(0),
     impulseTime_(0),
     lastSlip_(0)
 {
@@ -236,6 +237,58 @@ void Foam::ekijoka::immersedBoundary::locateCells()
         }
     }
     phiS_.correctBoundaryConditions();
+    findRemoteProbes();
+}
+
+
+void Foam::ekijoka::immersedBoundary::findRemoteProbes()
+{
+    remoteProbe_.setSize(forcing_.size());
+    remoteProbe_ = -1;
+    servedRequest_.clear();
+    servedCell_.clear();
+    servedPoint_.clear();
+    nRequests_ = 0;
+    if (!Pstream::parRun()) return;
+
+    List<pointField> asked(Pstream::nProcs());
+    DynamicList<point> mine;
+    forAll(forcing_, i)
+    {
+        if (probeCell_[i] < 0 && dist_[forcing_[i]] > 0)
+        {
+            remoteProbe_[i] = mine.size();
+            mine.append(probePoint_[i]);
+        }
+    }
+    asked[Pstream::myProcNo()] = mine;
+    Pstream::gatherList(asked);
+    Pstream::scatterList(asked);
+
+    forAll(asked, proci)
+    {
+        if (proci == Pstream::myProcNo())
+        {
+            for (label& r : remoteProbe_)
+            {
+                if (r >= 0) r += nRequests_;
+            }
+        }
+        else
+        {
+            forAll(asked[proci], j)
+            {
+                const label c = mesh_.findCell(asked[proci][j]);
+                if (c >= 0)
+                {
+                    servedRequest_.append(nRequests_ + j);
+                    servedCell_.append(c);
+                    servedPoint_.append(asked[proci][j]);
+                }
+            }
+        }
+        nRequests_ += asked[proci].size();
+    }
 }
 
 
@@ -296,10 +349,27 @@ void Foam::ekijoka::immersedBoundary::addForcing
     const volScalarField& rAU
 ) const
 {
+    if (!active_) return;
     // f is zero outside the forcing cells (locateCells clears it there)
     for (const label c : forcing_)
     {
         HbyA[c] += rAU[c]*f_[c];
+    }
+    // A processor face interpolates HbyA between this rank's cell and the
+    // copy of the neighbour's cell held in the patch: refresh the copy, or
+    // the flux through the face misses the forcing on the other side. Only
+    // the coupled patches: the others hold constrainHbyA's wall values.
+    volVectorField::Boundary& bf = HbyA.boundaryFieldRef();
+    const auto comms = Pstream::commsTypes::nonBlocking;
+    const label nReq = Pstream::nRequests();
+    forAll(bf, patchi)
+    {
+        if (bf[patchi].coupled()) bf[patchi].initEvaluate(comms);
+    }
+    if (Pstream::parRun()) Pstream::waitRequests(nReq);
+    forAll(bf, patchi)
+    {
+        if (bf[patchi].coupled()) bf[patchi].evaluate(comms);
     }
 }
 
@@ -308,6 +378,25 @@ void Foam::ekijoka::immersedBoundary::computeTargets(const volVectorField& U)
 {
     const vectorField& C = mesh_.C();
     interpolationCellPoint<vector> interp(U);
+
+    // Answer the other ranks' probes (nRequests_ is the same on all ranks, so
+    // all of them take part in the reduction or none does)
+    vectorField remote(nRequests_, Zero);
+    scalarField found(nRequests_, 0);
+    if (nRequests_ > 0)
+    {
+        forAll(servedRequest_, k)
+        {
+            remote[servedRequest_[k]] +=
+                interp.interpolate(servedPoint_[k], servedCell_[k]);
+            found[servedRequest_[k]] += 1;
+        }
+        Pstream::listCombineGather(remote, plusEqOp<vector>());
+        Pstream::listCombineScatter(remote);
+        Pstream::listCombineGather(found, plusEqOp<scalar>());
+        Pstream::listCombineScatter(found);
+    }
+
     forAll(forcing_, i)
     {
         const label c = forcing_[i];
@@ -323,10 +412,17 @@ void Foam::ekijoka::immersedBoundary::computeTargets(const volVectorField& U)
         }
         const vector n = r/mag(r);
         const vector us = vp + (w ^ (cloud_.radius[p]*n));
-        // Probe on another rank: keep the surface velocity (a staircase
-        // boundary in this cell only)
-        const vector uProbe = probeCell_[i] >= 0
-            ? interp.interpolate(probePoint_[i], probeCell_[i]) : us;
+        // Probe on another rank: its answer (averaged if the point is on a
+        // processor face); outside the mesh: the surface velocity
+        vector uProbe = us;
+        if (probeCell_[i] >= 0)
+        {
+            uProbe = interp.interpolate(probePoint_[i], probeCell_[i]);
+        }
+        else if (remoteProbe_[i] >= 0 && found[remoteProbe_[i]] > 0)
+        {
+            uProbe = remote[remoteProbe_[i]]/found[remoteProbe_[i]];
+        }
         Utarget_[c] = us + (d/(probe_*h_))*(uProbe - us);
     }
 }

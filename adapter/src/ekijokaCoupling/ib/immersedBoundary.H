@@ -128,6 +128,14 @@ private:
         DynamicList<label> probeCell_;  //!< per forcing cell (-1: off-rank)
         DynamicList<point> probePoint_;
 
+        // Probe points on another rank (parallel): each rank asks all the
+        // others for the velocity at its off-rank probes
+        labelList remoteProbe_;         //!< per forcing cell: request, or -1
+        label nRequests_;               //!< requests of all ranks
+        DynamicList<label> servedRequest_;  //!< requests this rank answers
+        DynamicList<label> servedCell_;
+        DynamicList<point> servedPoint_;
+
         // Per particle (this rank's share)
         vectorField momentum0_, angMomentum0_;
         vectorField impulse_, angImpulse_;
@@ -149,6 +157,10 @@ private:
         scalar solidFraction(const scalar d, const scalar R, const scalar centre)
             const;
         void locateCells();
+
+        //- Number the off-rank probes of all ranks and find the ones whose
+        //  cell is on this rank (collective; after locateCells)
+        void findRemoteProbes();
         void innerMomentum(const volScalarField& rho, const volVectorField& U,
             vectorField& P, vectorField& L) const;
         void computeTargets(const volVectorField& U);
