@@ -159,15 +159,16 @@ def mpirun(n):
     return ["mpirun", "-np", str(n)] if n > 1 else []
 
 
-def run_solver(case: Path, env, nprocs=1, check=True, solver="interIbDemFoam"):
-    """blockMesh, decomposePar if parallel, then the solver. Returns the solver's process."""
+def run_solver(case: Path, env, nprocs=1, check=True, solver="interIbDemFoam", timeout=900):
+    """blockMesh, decomposePar if parallel, then the solver (stopped after timeout seconds;
+    None for benchmarks). Returns the solver's process."""
     run(["blockMesh"], case, env)
     if (case / "system/setFieldsDict").is_file():
         run(["setFields"], case, env)
     if nprocs > 1:
         run(["decomposePar", "-force"], case, env)
-        return run(mpirun(nprocs) + [solver, "-parallel"], case, env, check=check)
-    return run([solver], case, env, check=check)
+        return run(mpirun(nprocs) + [solver, "-parallel"], case, env, check=check, timeout=timeout)
+    return run([solver], case, env, check=check, timeout=timeout)
 
 
 def error_lines(proc):

@@ -130,7 +130,7 @@ class SettlingResult:
 
 
 def run_tencate(root, case="E2", res=6, end_time=0.5, nprocs=1, env=None, reuse=False,
-                **kw) -> SettlingResult:
+                timeout=900, **kw) -> SettlingResult:
     """Run the case (or, with reuse, read a finished run of the same set-up in root: a
     benchmark interrupted halfway need not repeat the runs it has)."""
     root = Path(root)
@@ -139,7 +139,7 @@ def run_tencate(root, case="E2", res=6, end_time=0.5, nprocs=1, env=None, reuse=
     if not (reuse and stamp.is_file() and stamp.read_text().split("\n", 1)[-1] == setup):
         c = tencate_case(root, case, res, end_time, nprocs=nprocs, **kw)
         start = time.perf_counter()
-        run_solver(c.root, env, nprocs=nprocs)
+        run_solver(c.root, env, nprocs=nprocs, timeout=timeout)
         stamp.write_text(f"{time.perf_counter() - start!r}\n{setup}")
     tr = read_particles(root / "postProcessing/particles.csv").trajectory(1)
     wall = float(stamp.read_text().split("\n", 1)[0])

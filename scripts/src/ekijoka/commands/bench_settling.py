@@ -53,7 +53,7 @@ def run(args):
     for case, res, force in itertools.product(args.cases, args.res, args.force):
         tag = "" if force == "momentumExchange" else f" ({force})"
         r = run_tencate(out / f"tenCate_{case}_res{res:g}_{force}", case, res, args.end_time,
-                        nprocs=args.np, env=env, ib=f"force {force}; {args.ib}", reuse=args.reuse)
+                        nprocs=args.np, env=env, ib=f"force {force}; {args.ib}", reuse=args.reuse, timeout=None)
         r.case_label = case + tag
         results.append(r)
         u_exp = tencate_fluid(case)["u_inf"]
@@ -67,7 +67,7 @@ def run(args):
     for n in args.float_res:
         c = floating_case(out / f"floating_n{n}", n)
         start = time.perf_counter()
-        run_solver(c.root, env, nprocs=1)
+        run_solver(c.root, env, nprocs=1, timeout=None)
         wall = time.perf_counter() - start
         hist = immersion_history(c.root, n)
         late = hist[hist[:, 0] > hist[-1, 0] - 0.4, 1]
