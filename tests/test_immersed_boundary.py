@@ -79,7 +79,7 @@ def test_disk_in_2d_water_weighs_like_its_sphere(tmp_path, foam_env):
     """2D: the fluid sees a disk of the mesh thickness, LIGGGHTS moves a sphere; the load
     sent is scaled by m_sphere/m_disk, so the buoyancy sent is that of the sphere."""
     t = 0.005
-    deck = (deck_header((0, 0, 0), (0.08, 0.08, t), periodic="f f p") +
+    deck = (deck_header((0, 0, 0), (0.08, 0.08, t), gravity=(0, -1, 0), periodic="f f p") +
             "create_atoms 1 single 0.04 0.04 0.0025 units box\nset atom 1 diameter 0.02 density 2500\n"
             "fix cfd all couple/cfd couple_every 1 mpi\nfix cfd2 all couple/cfd/force transfer_density yes\n")
     props = 'deck "DEM/in.liggghts";\nimmersedBoundary { }\n'

@@ -1,6 +1,6 @@
-//- Ekijoka: the DEM coupling (inactive without constant/demProperties) and the
-//  immersed boundary (inactive without its sub-dictionary there)
-ekijoka::demCoupling coupling(mesh, g.value());
+//- Ekijoka: the DEM coupling (inactive with particles none) and the
+//  immersed boundary (inactive with coupling none), as the scene declares
+ekijoka::demCoupling coupling(mesh, scene);
 coupling.checkDeltaT(runTime);
 
 ekijoka::immersedBoundary ib

@@ -9,16 +9,17 @@ Description
     Only the coupling is added here. The physics fragments (createFields.H,
     alphaEqn, UEqn.H) are interFoam's own from the v1912 source, found
     through the include path; pEqn.H is shadowed to add the direct forcing
-    of the immersed boundary. Without constant/demProperties the solver is
-    interFoam step for step.
+    of the immersed boundary. The scene (constant/sceneProperties) says
+    which parts run; without particles the solver is interFoam step for step.
 
     Each time step: set the step (whole DEM steps) -> couple (send loads, run
     the DEM, receive particles) -> locate the particles' cells (IB) -> PIMPLE
     loop with direct forcing -> particle loads (IB) -> write.
 
 Usage
-    interIbDemFoam [-parallel]; the case has constant/demProperties naming a
-    LIGGGHTS deck (see demCoupling.H).
+    interIbDemFoam [-parallel]; constant/sceneProperties declares fluid
+    waterAir (sceneProperties.H); with particles DEM, constant/demProperties
+    names a LIGGGHTS deck (demCoupling.H).
 
 \*---------------------------------------------------------------------------*/
 
@@ -50,6 +51,7 @@ int main(int argc, char *argv[])
     #include "setRootCaseLists.H"
     #include "createTime.H"
     #include "createDynamicFvMesh.H"
+    #include "createScene.H"
     #include "initContinuityErrs.H"
     #include "createDyMControls.H"
     #include "createFields.H"

@@ -1,5 +1,6 @@
 """Small OpenFOAM + LIGGGHTS cases built in Python (tests, benchmarks): a closed box of
-water at rest (or air), a LIGGGHTS deck, and constant/demProperties."""
+water at rest (or air), a LIGGGHTS deck, constant/demProperties and
+constant/sceneProperties."""
 import os
 import shutil
 import subprocess
@@ -73,6 +74,24 @@ class BoxCase:
     transport: str = ("water { transportModel Newtonian; nu 1e-06; rho 1000; }\n"
                       "air { transportModel Newtonian; nu 1.48e-05; rho 1; }")
     env: dict = field(default_factory=dict)
+    # constant/sceneProperties: None derives it from the case (waterAir; particles DEM
+    # when there are demProperties; coupling immersedBoundary when they have an
+    # immersedBoundary entry; surfaceTension from sigma; gravity g); "" writes none
+    scene: str = None
+    # one fluid (pimpleIbDemFoam: kinematic p, no alpha.water) of viscosity nu, density rho
+    single_phase: bool = False
+    nu: float = 1e-6
+    rho: float = 1000.0
+    u0: tuple = (0.0, 0.0, 0.0)     # initial velocity (uniform)
+
+    def scene_text(self):
+        particles = self.dem_properties is not None
+        ib = particles and "immersedBoundary" in self.dem_properties
+        tension = "" if self.single_phase else f"surfaceTension {'on' if self.sigma > 0 else 'off'};\n"
+        return (f"fluid {'singlePhase' if self.single_phase else 'waterAir'};\n"
+                f"particles {'DEM' if particles else 'none'};\n"
+                f"coupling {'immersedBoundary' if ib else 'none'};\n" + tension
+                + "gravity (%r %r %r);\n" % tuple(self.g))
 
     def write(self):
         r = Path(self.root)
@@ -90,7 +109,8 @@ blocks (hex (0 1 2 3 4 5 6 7) ({nx} {ny} {nz}) simpleGrading (1 1 1));
 boundary (walls {{ type wall; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2) {walls_z}); }}
 {empty});
 """)
-        foam_file(r / "system/controlDict", f"""application interIbDemFoam;
+        app = "pimpleIbDemFoam" if self.single_phase else "interIbDemFoam"
+        foam_file(r / "system/controlDict", f"""application {app};
 startFrom startTime; startTime 0; stopAt endTime; endTime {self.end_time!r};
 deltaT {self.delta_t!r}; writeControl {self.write_control}; writeInterval {self.write_interval!r};
 purgeWrite 0; writeFormat ascii; writePrecision 12; writeCompression off;
@@ -131,19 +151,50 @@ regions (boxToCell {{ box (-1e3 -1e3 -1e3) (1e3 1e3 {self.water_level!r}); field
                   cls="uniformDimensionedVectorField")
         if self.dem_properties is not None:
             foam_file(r / "constant/demProperties", self.dem_properties)
+        scene = self.scene_text() if self.scene is None else self.scene
+        if scene:
+            foam_file(r / "constant/sceneProperties", scene)
         walls = "boundaryField { walls { type %s; } frontAndBack { type empty; } }\n" if self.empty_z \
             else "boundaryField { walls { type %s; } }\n"
         foam_file(r / "0/alpha.water", "dimensions [0 0 0 0 0 0 0];\ninternalField uniform %d;\n"
                   % (1 if self.water else 0) + walls % "zeroGradient", cls="volScalarField")
-        foam_file(r / "0/U", "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
-                  + walls % "noSlip", cls="volVectorField")
         foam_file(r / "0/p_rgh", "dimensions [1 -1 -2 0 0 0 0];\ninternalField uniform 0;\n"
                   "boundaryField { walls { type fixedFluxPressure; value uniform 0; } %s}\n"
                   % ("frontAndBack { type empty; } " if self.empty_z else ""),
                   cls="volScalarField")
+        foam_file(r / "0/U", "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (%r %r %r);\n"
+                  % tuple(self.u0) + walls % "noSlip", cls="volVectorField")
+        if self.single_phase:
+            self._single_phase_files(r, walls)
         (r / "DEM").mkdir(exist_ok=True)
         (r / "DEM/in.liggghts").write_text(self.deck)
         return self
+
+    def _single_phase_files(self, r, walls):
+        """pimpleFoam's files in place of interFoam's: kinematic p, no volume fraction."""
+        for name in ("0/alpha.water", "0/p_rgh", "system/setFieldsDict"):
+            (r / name).unlink(missing_ok=True)
+        foam_file(r / "0/p", "dimensions [0 2 -2 0 0 0 0];\ninternalField uniform 0;\n"
+                  + walls % "zeroGradient", cls="volScalarField")
+        foam_file(r / "constant/transportProperties",
+                  f"transportModel Newtonian;\nnu {self.nu!r};\nrho {self.rho!r};\n")
+        foam_file(r / "system/fvSchemes", """ddtSchemes { default Euler; }
+gradSchemes { default Gauss linear; }
+divSchemes { default none; div(phi,U) Gauss linearUpwind grad(U);
+  div((nuEff*dev2(T(grad(U))))) Gauss linear; }
+laplacianSchemes { default Gauss linear corrected; }
+interpolationSchemes { default linear; }
+snGradSchemes { default corrected; }
+""")
+        foam_file(r / "system/fvSolution", """solvers {
+ p { %s }
+ pFinal { $p; relTol 0; }
+ U { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-9; relTol 0; }
+ UFinal { $U; }
+}
+PIMPLE { momentumPredictor yes; nOuterCorrectors 1; nCorrectors 2; nNonOrthogonalCorrectors 0;
+  pRefCell 0; pRefValue 0; }
+""" % self.pressure_solver)
 
 
 def run(cmd, cwd, env, check=True, timeout=900):

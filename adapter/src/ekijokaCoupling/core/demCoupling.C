@@ -1,15 +1,20 @@
 #include "demCoupling.H"
 #include "dictionaryChecks.H"
+#include "deckFile.H"
 #include "IOdictionary.H"
 #include "boundBox.H"
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
-Foam::ekijoka::demCoupling::demCoupling(const fvMesh& mesh, const vector& g)
+Foam::ekijoka::demCoupling::demCoupling
+(
+    const fvMesh& mesh,
+    const sceneProperties& scene
+)
 :
     mesh_(mesh),
-    g_(g),
+    scene_(scene),
+    g_(scene.g()),
     dictFile_("constant/demProperties"),
     active_(false),
     couplingInterval_(1),
@@ -17,16 +22,19 @@ Foam::ekijoka::demCoupling::demCoupling(const fvMesh& mesh, const vector& g)
     uncoupledTime_(0),
     ib_(nullptr),
     addedDensity_(0),
-    couplingTime_(0)
+    couplingTime_(0),
+    progress_(mesh.time().value())
 {
     IOobject io
     (
         "demProperties", mesh.time().constant(), mesh,
         IOobject::MUST_READ, IOobject::NO_WRITE, false
     );
-    if (!io.typeHeaderOk<IOdictionary>(true))
+    if (!scene.particles() || !io.typeHeaderOk<IOdictionary>(true))
     {
-        Info<< "ekijoka: DEM off (no " << dictFile_ << ")" << endl;
+        // the scene checked that demProperties exists with particles DEM
+        Info<< "ekijoka: DEM off (scene: particles none)" << endl;
+        printActiveParts();
         return;
     }
     active_ = true;
@@ -43,37 +51,8 @@ void Foam::ekijoka::demCoupling::read(const dictionary& dict)
         dictFile_
     );
 
-    deckName_ = readRequired<fileName>
-    (
-        dict, "deck", dictFile_, "deck \"DEM/in.liggghts\";"
-    );
-    const fileName& deckName = deckName_;
     const fileName caseDir = mesh_.time().globalPath();
-    const fileName deck = deckName.isAbsolute() ? deckName : caseDir/deckName;
-    if (isDir(deck))
-    {
-        inputError
-        (
-            dictFile_, "deck", "\"" + deckName + "\" is a directory, not a deck",
-            "set deck to the LIGGGHTS input file itself"
-        );
-    }
-    if (!isFile(deck))
-    {
-        inputError
-        (
-            dictFile_, "deck", "file \"" + deckName + "\" not found (" + deck + ")",
-            "set deck to the LIGGGHTS input deck, relative to the case directory"
-        );
-    }
-    if (!std::ifstream(deck).good())
-    {
-        inputError
-        (
-            dictFile_, "deck", "file \"" + deckName + "\" cannot be read",
-            "make it readable (chmod u+r " + deckName + ")"
-        );
-    }
+    const fileName deck = readDeck(dict, dictFile_, caseDir, deckName_);
 
     couplingInterval_ = readOptional<label>(dict, "couplingInterval", 1, dictFile_);
     if (couplingInterval_ < 1)
@@ -109,8 +88,24 @@ void Foam::ekijoka::demCoupling::read(const dictionary& dict)
                 "write immersedBoundary { force momentumExchange; }"
             );
         }
+        if (!scene_.immersedBoundary())
+        {
+            inputError
+            (
+                dictFile_, "immersedBoundary",
+                "the scene has coupling none (" + scene_.dictFile() + ")",
+                "set coupling immersedBoundary in " + scene_.dictFile()
+              + ", or remove the immersedBoundary sub-dictionary"
+            );
+        }
         // keep the whole dictionary, so that messages name "immersedBoundary.key"
         ibDict_.reset(new dictionary(dict));
+    }
+    else if (scene_.immersedBoundary())
+    {
+        // coupling immersedBoundary without a sub-dictionary: the defaults
+        ibDict_.reset(new dictionary(dict));
+        ibDict_->add("immersedBoundary", dictionary());
     }
 
     dem_.reset(new liggghtsDriver(deck, caseDir/"log.liggghts"));
@@ -118,7 +113,7 @@ void Foam::ekijoka::demCoupling::read(const dictionary& dict)
     {
         inputError
         (
-            deckName, "atom_modify", "the coupling finds particles by tag",
+            deckName_, "atom_modify", "the coupling finds particles by tag",
             "add 'atom_modify map array' before the simulation box is created"
         );
     }
@@ -126,13 +121,14 @@ void Foam::ekijoka::demCoupling::read(const dictionary& dict)
     {
         inputError
         (
-            deckName, "fix couple/cfd", "the deck does not define the coupling fixes",
+            deckName_, "fix couple/cfd", "the deck does not define the coupling fixes",
             "add 'fix cfd all couple/cfd couple_every 1 mpi' and "
             "'fix cfd2 all couple/cfd/force transfer_density yes'"
         );
     }
     dem_->run(0);
     demTimeStep_ = dem_->timeStep();
+    scene_.checkDeckGravity(dem_(), deckName_);
 
     exchange_ = particleExchange::New(exchangeName, dem_(), dictFile_);
     {
@@ -233,8 +229,17 @@ void Foam::ekijoka::demCoupling::attach(immersedBoundary& ib)
 
 void Foam::ekijoka::demCoupling::printActiveParts() const
 {
-    Info<< "ekijoka: active parts: fluid interFoam (VoF)"
-        << ", DEM LIGGGHTS (" << dem_->deck().name() << ", "
+    Info<< "ekijoka: active parts: fluid "
+        << (
+               scene_.fluid() == sceneProperties::waterAir
+             ? "interFoam (VoF)" : "pimpleFoam (single phase, no volume fraction)"
+           );
+    if (!active_)
+    {
+        Info<< ", DEM off, exchange off, prescribed load none, IB off" << endl;
+        return;
+    }
+    Info<< ", DEM LIGGGHTS (" << dem_->deck().name() << ", "
         << cloud_.size() << " particles, dt " << demTimeStep_ << " s)"
         << ", exchange " << exchange_->type()
         << " every " << couplingInterval_ << " CFD step(s)"
@@ -367,6 +372,8 @@ void Foam::ekijoka::demCoupling::write(const Time& runTime)
 void Foam::ekijoka::demCoupling::endStep()
 {
     times_.printStep(Info);
+    const Time& runTime = mesh_.time();
+    progress_.update(Info, runTime.value(), runTime.endTime().value(), runTime.writeTime());
 }
 
 

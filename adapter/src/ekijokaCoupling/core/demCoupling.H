@@ -6,8 +6,11 @@ Description
     The coupling core held by the solver: reads constant/demProperties, opens
     LIGGGHTS on the case's deck, keeps the particleCloud, and each coupling
     step sends this rank's loads, advances the DEM and receives the new
-    particle state. Without constant/demProperties it is inactive and the
-    solver is plain interFoam.
+    particle state. It follows the scene (sceneProperties.H): with particles
+    none it opens no LIGGGHTS and the solver is plain interFoam (pimpleFoam);
+    with coupling immersedBoundary it hands the immersedBoundary
+    sub-dictionary (or the defaults) to the IB, and refuses one when the
+    scene has no coupling.
 
     The DEM time step comes from the deck. A fixed CFD step must be a whole
     multiple of it; with adjustTimeStep the CFD step is rounded down to a
@@ -48,6 +51,8 @@ SourceFiles
 #include "particleWriter.H"
 #include "stepTimes.H"
 #include "immersedBoundary.H"
+#include "sceneProperties.H"
+#include "runProgress.H"
 
 namespace Foam
 {
@@ -59,6 +64,7 @@ class demCoupling
     // Private data
 
         const fvMesh& mesh_;
+        const sceneProperties& scene_;
         const vector g_;
         const fileName dictFile_;
         fileName deckName_;        //!< as given in demProperties
@@ -83,6 +89,7 @@ class demCoupling
         vectorField virtualMassTorque_;
         scalar couplingTime_;      //!< length of the last coupling interval
         stepTimes times_;
+        runProgress progress_;
 
 
     // Private member functions
@@ -103,7 +110,8 @@ class demCoupling
 
 public:
 
-    demCoupling(const fvMesh& mesh, const vector& g);
+    //- The coupling of this scene (gravity from the scene)
+    demCoupling(const fvMesh& mesh, const sceneProperties& scene);
 
 
     // Member functions
@@ -137,7 +145,7 @@ public:
         //- At write times: particle VTK and CSV
         void write(const Time& runTime);
 
-        //- Print and reset the per-step time split
+        //- Print and reset the per-step time split; the progress line
         void endStep();
 
         void end();

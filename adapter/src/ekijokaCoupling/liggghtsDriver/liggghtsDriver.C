@@ -3,6 +3,7 @@
 #include "lammps.h"
 #include "modify.h"
 #include "atom.h"
+#include "fix_gravity.h"
 #include <string>
 #include <vector>
 
@@ -69,6 +70,24 @@ double Foam::ekijoka::liggghtsDriver::timeStep() const
 long Foam::ekijoka::liggghtsDriver::nParticles() const
 {
     return lammps_get_natoms(lmp_);
+}
+
+
+Foam::vector Foam::ekijoka::liggghtsDriver::gravity() const
+{
+    auto* lmp = static_cast<LAMMPS_NS::LAMMPS*>(lmp_);
+    vector g(Zero);
+    for (int i = 0; i < lmp->modify->nfix; ++i)
+    {
+        auto* fix = dynamic_cast<LAMMPS_NS::FixGravity*>(lmp->modify->fix[i]);
+        if (fix)
+        {
+            double gi[3];
+            fix->get_gravity(gi);
+            g += vector(gi[0], gi[1], gi[2]);
+        }
+    }
+    return g;
 }
 
 

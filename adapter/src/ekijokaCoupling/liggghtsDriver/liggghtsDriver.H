@@ -19,6 +19,7 @@ SourceFiles
 #define ekijoka_liggghtsDriver_H
 
 #include "fileName.H"
+#include "vector.H"
 #include <mpi.h>
 
 namespace Foam
@@ -59,6 +60,10 @@ public:
 
         //- Number of particles
         long nParticles() const;
+
+        //- The sum of the deck's fix gravity accelerations (after the
+        //  set-up run), zero without one
+        vector gravity() const;
 
         //- Whether the deck defines fix couple/cfd and couple/cfd/force
         bool hasCouplingFix() const;

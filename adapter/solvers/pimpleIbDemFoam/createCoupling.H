@@ -1,0 +1,15 @@
+//- Ekijoka: the DEM coupling (inactive with particles none) and the
+//  immersed boundary (inactive with coupling none), as the scene declares
+ekijoka::demCoupling coupling(mesh, scene);
+coupling.checkDeltaT(runTime);
+
+ekijoka::immersedBoundary ib
+(
+    mesh, coupling.cloud(), coupling.ibDict(), coupling.dictFile()
+);
+coupling.attach(ib);
+if (ib.active())
+{
+    ib.update(rhoIb(), U);
+}
+coupling.write(runTime);
