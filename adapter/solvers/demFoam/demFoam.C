@@ -41,7 +41,9 @@ int main(int argc, char *argv[])
 
     Info<< "\nStarting time loop\n" << endl;
 
-    while (runTime.run())
+    // running(), not run(): no function objects (they need a mesh, and their
+    // state would write time directories)
+    while (runTime.value() < runTime.endTime().value() - 0.5*runTime.deltaTValue())
     {
         ++runTime;
         Info<< "Time = " << runTime.timeName() << endl;
