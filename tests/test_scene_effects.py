@@ -148,7 +148,8 @@ def test_single_phase_scene_without_particles_equals_pimplefoam(tmp_path, foam_e
     p_stock, p_ours = (read_internal_field(c.root / "0.1/p", 512) for c in (stock, ours))
     # a real flow: the initial 0.01 m/s has been projected and has decayed
     assert 1e-4 < np.abs(u_stock).max() < 0.01
-    # the same fragments, so equal far below the solver tolerances (U 1e-9, p 1e-9)
+    # the same fragments, so equal far below the solver tolerances (U 1e-9, p 1e-9);
+    # observed: bit-identical
     assert np.abs(u_ours - u_stock).max() < 1e-10
     assert np.abs(p_ours - p_stock).max() < 1e-10
     # no volume fraction, no LIGGGHTS
@@ -164,7 +165,7 @@ def test_single_phase_scene_with_resolved_sphere_feels_its_buoyancy(tmp_path, fo
     """pimpleIbDemFoam with coupling immersedBoundary: a sphere held still (no integrator)
     in water at rest. The fluid equations are kinematic and without gravity, so the load
     is all in the momentum exchange's -rho V g: Archimedes, to the quadrature error of a
-    sphere 4 cells across (measured 0.3 % in interIbDemFoam)."""
+    sphere 4 cells across (measured +0.26 %, as in interIbDemFoam)."""
     deck = (deck_header((0, 0, 0), (0.08, 0.08, 0.08)) +
             "create_atoms 1 single 0.04 0.04 0.04 units box\nset atom 1 diameter 0.02 density 2500\n"
             "fix cfd all couple/cfd couple_every 1 mpi\nfix cfd2 all couple/cfd/force transfer_density yes\n")
