@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import ekijoka
 from ekijoka._foam import read_internal_field
 from foamcase import DECK_FOOTER, BoxCase, deck_header, error_lines, foam_file, run, run_solver
 
@@ -173,7 +174,6 @@ def test_single_phase_scene_with_resolved_sphere_feels_its_buoyancy(tmp_path, fo
                    dem_properties='deck "DEM/in.liggghts";\nimmersedBoundary { }\n',
                    end_time=0.02, write_interval=0.02, delta_t=1e-3).write()
     proc = run_solver(case.root, foam_env, solver="pimpleIbDemFoam")
-    import ekijoka
     tr = ekijoka.read_particles(case.root / "postProcessing/particles.csv").trajectory(1)
     F = np.array([tr["fx"][-1], tr["fy"][-1], tr["fz"][-1]])
     buoyancy = 1000.0 * np.pi / 6 * 0.02**3 * 9.81
