@@ -36,6 +36,7 @@ Usage
 #include "CorrectPhi.H"
 #include "fvcSmooth.H"
 #include "demCoupling.H"
+#include "inputError.H"
 
 int main(int argc, char *argv[])
 {

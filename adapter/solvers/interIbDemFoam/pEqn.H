@@ -1,6 +1,9 @@
 //- interFoam's pEqn.H (v1912) with direct forcing: the IB force density
 //  enters HbyA, so that the pressure equation sees it, and after each
 //  velocity correction the forcing is corrected toward the no-slip target.
+//  The pressure, gravity and surface-tension terms divide by rhoP, the
+//  density of densitySmoothing.H (rho unless PIMPLE densitySmoothing is on):
+//  their 1/A is rAUp = rAU rho/rhoP, while HbyA keeps the sharp rAU.
 {
     if (correctPhi)
     {
@@ -11,7 +14,8 @@
         rAU = 1.0/UEqn.A();
     }
 
-    surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU()));
+    const volScalarField rAUp("rAUp", rhoRatio*rAU());
+    surfaceScalarField rAUf("rAUf", fvc::interpolate(rAUp, "interpolate(rAU)"));
     volVectorField HbyA(constrainHbyA(rAU()*UEqn.H(), U, p_rgh));
     ib.addForcing(HbyA, rAU());
     surfaceScalarField phiHbyA
@@ -33,7 +37,7 @@
     (
         (
             mixture.surfaceTensionForce()
-          - ghf*fvc::snGrad(rho)
+          - ghf*fvc::snGrad(rhoP)
         )*rAUf*mesh.magSf()
     );
 
@@ -59,7 +63,7 @@
 
             p_rgh.relax();
 
-            U = HbyA + rAU()*fvc::reconstruct((phig - p_rghEqn.flux())/rAUf);
+            U = HbyA + rAUp*fvc::reconstruct((phig - p_rghEqn.flux())/rAUf);
             U.correctBoundaryConditions();
             fvOptions.correct(U);
             ib.correct(U, rAU(), pimple.finalInnerIter());
@@ -74,7 +78,7 @@
     // Make the fluxes relative to the mesh motion
     fvc::makeRelative(phi, U);
 
-    p == p_rgh + rho*gh;
+    p == p_rgh + rhoP*gh;
 
     if (p_rgh.needReference())
     {
@@ -84,7 +88,7 @@
             p.dimensions(),
             pRefValue - getRefCellValue(p, pRefCell)
         );
-        p_rgh = p - rho*gh;
+        p_rgh = p - rhoP*gh;
     }
 
     if (!correctPhi)

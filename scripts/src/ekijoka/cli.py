@@ -3,10 +3,11 @@ import argparse
 import sys
 
 from ._errors import EkijokaError
-from .commands import bench_advection, bench_drag, bench_settling, clone, heights, plot, repose, snapshots
+from .commands import bench_advection, bench_dambreak, bench_drag, bench_settling, clone, heights, plot, repose, snapshots, surge_front
 
 COMMANDS = {"bench-drag": bench_drag, "bench-settling": bench_settling, "clone": clone, "heights": heights, "plot": plot, "snapshots": snapshots, "repose": repose,
-            "bench-advection": bench_advection}
+            "bench-advection": bench_advection, "bench-dambreak": bench_dambreak,
+            "surge-front": surge_front}
 
 
 def main(argv=None):

@@ -1,0 +1,96 @@
+//- interFoam's UEqn.H (v1912) with the density treatment of densitySmoothing.H:
+//  with densitySmoothing on, the viscous term takes the smoothed viscosity
+//  (laminar only) and the predictor's pressure, gravity and surface-tension
+//  terms the smoothed density; with PIMPLE momentumAdvection explicit the
+//  convection is the explicit step of explicitMomentumAdvection.H instead of
+//  fvm::div(rhoPhi, U). With both off (default), it is interFoam's UEqn.H.
+
+    #include "densitySmoothing.H"
+
+    const word momentumAdvection
+    (
+        pimple.dict().getOrDefault<word>("momentumAdvection", "implicit")
+    );
+    tmp<fvVectorMatrix> tConvection;
+    if (momentumAdvection == "implicit")
+    {
+        tConvection = fvm::div(rhoPhi, U);
+    }
+    else if (momentumAdvection == "explicit")
+    {
+        volVectorField convectionSource
+        (
+            IOobject("convectionSource", runTime.timeName(), mesh),
+            mesh,
+            dimensionedVector(rho.dimensions()*U.dimensions()/dimTime, Zero)
+        );
+        #include "explicitMomentumAdvection.H"
+        tConvection = new fvVectorMatrix(U, rho.dimensions()*U.dimensions()*dimVol/dimTime);
+        tConvection.ref() += convectionSource;
+    }
+    else
+    {
+        ekijoka::inputError
+        (
+            "system/fvSolution", "PIMPLE.momentumAdvection",
+            "unknown value '" + momentumAdvection + "'",
+            "use one of: implicit explicit"
+        );
+    }
+
+    MRF.correctBoundaryVelocity(U);
+
+    tmp<fvVectorMatrix> tViscous;
+    if (densitySmoothing == 0)
+    {
+        tViscous = turbulence->divDevRhoReff(rho, U);
+    }
+    else
+    {
+        // mu of the smoothed alpha, plus the turbulent part (rho nut) if any;
+        // named as interFoam's term so that fvSchemes entries still apply
+        const volScalarField muEffP
+        (
+            "(rho*nuEff)",
+            alphaP*rho1*mixture.nuModel1().nu()
+          + (scalar(1) - alphaP)*rho2*mixture.nuModel2().nu()
+          + rho*turbulence->nut()
+        );
+        tViscous =
+        (
+          - fvc::div(muEffP*dev2(T(fvc::grad(U))))
+          - fvm::laplacian(muEffP, U)
+        );
+    }
+
+    fvVectorMatrix UEqn
+    (
+        fvm::ddt(rho, U) + tConvection
+      + MRF.DDt(rho, U)
+      + tViscous
+     ==
+        fvOptions(rho, U)
+    );
+
+    UEqn.relax();
+
+    fvOptions.constrain(UEqn);
+
+    if (pimple.momentumPredictor())
+    {
+        solve
+        (
+            UEqn
+         ==
+            rhoRatio*fvc::reconstruct
+            (
+                (
+                    mixture.surfaceTensionForce()
+                  - ghf*fvc::snGrad(rhoP)
+                  - fvc::snGrad(p_rgh)
+                ) * mesh.magSf()
+            )
+        );
+
+        fvOptions.correct(U);
+    }

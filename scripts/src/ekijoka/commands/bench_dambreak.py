@@ -1,0 +1,155 @@
+"""ekijoka bench-dambreak OUTDIR: the Martin & Moyce (1952) dam break with real water and
+air (openfoam-cases/damBreakWaterAir) for each volume-fraction method on several meshes.
+
+Writes OUTDIR/dambreak.csv and dambreak.md (front error, volume drift, bounds of alpha,
+steps, wall time), OUTDIR/surge_front.png (x/a against t sqrt(2g/a) with the experiment),
+and the accuracy-against-cost summary OUTDIR/pareto.md and pareto.png: error against
+wall time across methods and meshes, the Pareto-optimal runs marked (with --vof-table,
+the rows of the interface-advection benchmarks are folded in)."""
+import csv
+import itertools
+from pathlib import Path
+
+import numpy as np
+
+from .._dambreak import METHODS, DamBreakRun, reference
+from .._errors import EkijokaError
+from .bench_settling import foam_env
+
+
+def add_parser(sub):
+    p = sub.add_parser("bench-dambreak", help="Martin & Moyce dam break: front error vs wall time per method")
+    p.add_argument("outdir")
+    p.add_argument("--methods", nargs="+", default=list(METHODS), help=f"default: {' '.join(METHODS)}")
+    p.add_argument("--res", nargs="+", type=int, default=[8, 12, 16], help="cells per column width a (default 8 12 16)")
+    p.add_argument("--end-time", type=float, default=0.5, help="simulated time [s] (default 0.5: T = 9.3)")
+    p.add_argument("--set", nargs="*", default=[], metavar="FILE:ENTRY=VALUE",
+                   help='extra dictionary entries, e.g. "fvSolution:PIMPLE/densitySmoothing=1"')
+    p.add_argument("--label", default="", help="suffix for the method names in the table (with --set)")
+    p.add_argument("--vof-table", help="CSV of interface benchmarks (method, mesh, test, error, wall_s) for the Pareto plot")
+
+
+def _extra(sets):
+    out = {"fvSolution": {}, "fvSchemes": {}}
+    for s in sets:
+        try:
+            where, value = s.split("=", 1)
+            file, entry = where.split(":", 1)
+            out[file][entry] = value
+        except (ValueError, KeyError):
+            raise EkijokaError(f"--set {s}: not FILE:ENTRY=VALUE with FILE fvSolution or fvSchemes; "
+                               'fix: e.g. --set "fvSolution:PIMPLE/densitySmoothing=1"') from None
+    return out
+
+
+def summarise(r: DamBreakRun, label=""):
+    err = r.front_error()
+    vol = r.volume()
+    bounds = r.alpha_bounds()
+    dz = err[:, 2] - err[:, 1]
+    return dict(method=r.method + label, mesh=f"{15 * r.n}x{3 * r.n}", cells_per_a=r.n,
+                front_rms=float(np.sqrt(np.mean(dz ** 2))), front_bias=float(np.mean(dz)),
+                points=len(err), volume_drift=float(np.max(np.abs(vol[:, 1] / vol[0, 1] - 1))),
+                alpha_min=float(bounds[:, 1].min()), alpha_max=float(bounds[:, 2].max()),
+                steps=r.steps(), end_time=r.end_time(), wall_s=r.wall)
+
+
+def pareto(rows, key="front_rms"):
+    """Rows no other row beats in both error and wall time."""
+    return [r for r in rows if not any(o[key] <= r[key] and o["wall_s"] <= r["wall_s"]
+                                       and (o[key], o["wall_s"]) != (r[key], r["wall_s"]) for o in rows)]
+
+
+def table(rows):
+    lines = ["| method | mesh | cells/a | front error rms [a] | front bias [a] | volume drift | "
+             "alpha min | alpha max | steps | wall time [s] |", "|---|---|---|---|---|---|---|---|---|---|"]
+    lines += [f"| {r['method']} | {r['mesh']} | {r['cells_per_a']} | {r['front_rms']:.3f} | "
+              f"{r['front_bias']:+.3f} | {r['volume_drift']:.1e} | {r['alpha_min']:.1e} | "
+              f"{r['alpha_max'] - 1:+.1e} | {r['steps']} | {r['wall_s']:.0f} |" for r in rows]
+    return "\n".join(lines) + "\n"
+
+
+def run(args):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    for m in args.methods:
+        if m not in METHODS:
+            raise EkijokaError(f"--methods {m}: unknown method; fix: use one of {' '.join(METHODS)}")
+    out = Path(args.outdir)
+    out.mkdir(parents=True, exist_ok=True)
+    env = foam_env()
+    extra = _extra(args.set)
+    rows, runs = [], []
+    for method, n in itertools.product(args.methods, args.res):
+        r = DamBreakRun.create(out / "cases" / f"{method}{args.label}-n{n}", n, method,
+                               end_time=args.end_time, env=env, fv_solution=extra["fvSolution"],
+                               fv_schemes=extra["fvSchemes"])
+        r.run(env)
+        if r.returncode != 0 or r.has_nan():
+            raise EkijokaError(f"{r.root}/log.{METHODS[method]['solver']}: the run failed at t = {r.end_time()}")
+        runs.append(r)
+        rows.append(summarise(r, args.label))
+        print(rows[-1], flush=True)
+
+    with (out / "dambreak.csv").open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    (out / "dambreak.md").write_text(table(rows))
+    print(table(rows))
+
+    ref = reference()
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    ax.plot(ref[:, 0], ref[:, 1], "ks", ms=5, label="Martin & Moyce (1952), a = 2.25 in")
+    styles = itertools.cycle(["-", "--", ":", "-."])
+    colors = {m: f"C{i}" for i, m in enumerate(args.methods)}
+    ls = {n: s for n, s in zip(args.res, styles)}
+    from .._dambreak import A, T_SCALE
+    for r in runs:
+        tf = r.front()
+        ax.plot(tf[:, 0] * T_SCALE, tf[:, 1] / A, ls[r.n], color=colors[r.method],
+                label=f"{r.method}{args.label} {r.n} cells/a")
+    ax.set(xlabel="T = t (2g/a)$^{1/2}$", ylabel="Z = x/a", title="dam break surge front (n$^2$ = 2)")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out / "surge_front.png", dpi=120)
+    plt.close(fig)
+
+    write_pareto(out, rows, args.vof_table, plt)
+    print(f"ekijoka: wrote {out}/dambreak.md, dambreak.csv, surge_front.png, pareto.md, pareto.png")
+
+
+def write_pareto(out, rows, vof_table, plt):
+    """Error against wall time: the dam break (front error) and, if given, the interface
+    advection tests (their own error), one panel each, Pareto-optimal runs joined."""
+    panels = {"dam break: front error rms [a]": [dict(r, error=r["front_rms"]) for r in rows]}
+    if vof_table:
+        with open(vof_table) as f:
+            for r in csv.DictReader(f):
+                panels.setdefault(f"{r['test']}: {r.get('error_kind', 'error')}", []).append(
+                    dict(method=r["method"], mesh=r["mesh"], error=float(r["error"]),
+                         wall_s=float(r["wall_s"])))
+    lines = ["| test | method | mesh | error | wall time [s] | Pareto-optimal |", "|---|---|---|---|---|---|"]
+    fig, axes = plt.subplots(1, len(panels), figsize=(6 * len(panels), 4.5), squeeze=False)
+    for ax, (title, sel) in zip(axes[0], panels.items()):
+        front = pareto(sel, "error")
+        for i, m in enumerate(dict.fromkeys(r["method"] for r in sel)):
+            pts = [r for r in sel if r["method"] == m]
+            ax.loglog([r["wall_s"] for r in pts], [r["error"] for r in pts], "o-", color=f"C{i}", label=m)
+            for r in pts:
+                ax.annotate(r["mesh"], (r["wall_s"], r["error"]), fontsize=6)
+        front.sort(key=lambda r: r["wall_s"])
+        ax.plot([r["wall_s"] for r in front], [r["error"] for r in front], "k--", lw=1, label="Pareto front")
+        ax.set(xlabel="wall time [s] (1 rank)", ylabel="error", title=title)
+        ax.legend(fontsize=7)
+        for r in sorted(sel, key=lambda r: r["wall_s"]):
+            lines.append(f"| {title.split(':')[0]} | {r['method']} | {r['mesh']} | {r['error']:.3g} | "
+                         f"{r['wall_s']:.1f} | {'yes' if r in front else ''} |")
+    fig.tight_layout()
+    fig.savefig(out / "pareto.png", dpi=120)
+    plt.close(fig)
+    (out / "pareto.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))

@@ -1,0 +1,85 @@
+"""Stability of the real-property dam break (issue 3, acceptance "Stability"): Martin &
+Moyce's column (a = 2.25 in, n^2 = 2) of real water in real air collapses in the closed
+15a x 3a tank of openfoam-cases/damBreakWaterAir, coarse (4 cells per a), for 1 s of
+physical time at maximum Courant 0.5: the surge crosses the tank (0.53 s), hits the far
+wall and runs up it. Every volume-fraction method of interIbDemFoam, and the momentum
+and density options of UEqn.H, must get through without NaN, keep alpha within
+[-1e-6, 1 + 1e-6] when the method is bounded and keep the water volume to 0.1 % when it
+is conservative (the tank is closed, so any change of volume is the method's)."""
+import re
+
+import numpy as np
+import pytest
+
+from ekijoka._dambreak import METHODS, DamBreakRun
+from foamcase import run
+
+N = 4                 # cells per column width: 60 x 12 cells, h = 14 mm
+END = 1.0             # s of physical time
+BOUND_TOL = 1e-6      # the issue's bound on alpha
+DRIFT_TOL = 1e-3      # the issue's 0.1 % on the water volume
+
+# (method, extra fvSolution entries, extra fvSchemes entries)
+VARIANTS = [(m, {}, {}) for m, spec in METHODS.items() if spec["solver"] == "interIbDemFoam"] + [
+    ("MULES", {"PIMPLE/momentumAdvection": "explicit"}, {"divSchemes/div(rhoPhi,U)": "Gauss CUL"}),
+    ("MULES", {}, {"divSchemes/div(rhoPhi,U)": "Gauss CUL"}),
+    ("MULES", {"PIMPLE/densitySmoothing": "2"}, {}),
+]
+
+
+def variant_id(v):
+    method, sol, sch = v
+    extra = [f"{k.split('/')[-1]}={val}" for k, val in {**sol, **sch}.items()]
+    return "-".join([method] + extra).replace(" ", "")
+
+
+def with_cul_library(root, env):
+    run(["foamDictionary", "-entry", "libs", "-set", '("libculSchemes.so")', "system/controlDict"], root, env)
+
+
+@pytest.mark.parametrize("variant", VARIANTS, ids=variant_id)
+def test_real_property_dam_break_one_second(tmp_path, foam_env, variant, record_property):
+    method, sol, sch = variant
+    r = DamBreakRun.create(tmp_path / "db", N, method, end_time=END, env=foam_env, fv_solution=sol,
+                           fv_schemes=sch, max_co=0.5, max_delta_t=0.01)
+    with_cul_library(r.root, foam_env)
+    r.run(foam_env)
+    assert r.returncode == 0, r.log[-3000:]
+    assert not r.has_nan(), "NaN in the log"
+    assert r.end_time() == pytest.approx(END, abs=1e-9)
+
+    courant = [float(c) for c in re.findall(r"^Courant Number mean: \S+ max: (\S+)", r.log, re.M)]
+    # maxCo 0.5 sets each step from the velocity before it; the Courant number of the
+    # velocity after it is what the log prints (up to 0.64 in these runs). It must stay
+    # below 1, the limit of the explicit schemes: a spike past it is an instability.
+    record_property("max_courant", max(courant))
+    assert max(courant) < 1.0
+
+    bounds = r.alpha_bounds()
+    vol = r.volume()
+    drift = float(np.max(np.abs(vol[:, 1] / vol[0, 1] - 1)))
+    record_property("volume_drift", drift)
+    print(f"{variant_id(variant)}: water volume drift {drift:.2e}, alpha in "
+          f"[{bounds[:, 1].min():.2e}, 1{bounds[:, 2].max() - 1:+.2e}], {r.steps()} steps, {r.wall:.1f} s")
+    assert np.all(np.isfinite(bounds[:, 1:]))
+    if METHODS[method]["bounded"]:
+        assert bounds[:, 1].min() >= -BOUND_TOL
+        assert bounds[:, 2].max() <= 1 + BOUND_TOL
+    if METHODS[method]["conservative"]:
+        assert drift < DRIFT_TOL
+
+    # the surge did cross the tank: water on the far wall's floor cell by 1 s
+    front = r.front()
+    assert front[-1, 1] > 14 * 0.05715
+
+
+def test_bad_density_and_momentum_options(tmp_path, foam_env):
+    """Each bad option gives one error line naming the file, the key and the fix."""
+    for entry, value, key in (("PIMPLE/momentumAdvection", "semiLagrangian", "PIMPLE.momentumAdvection"),
+                              ("PIMPLE/densitySmoothing", "-1", "PIMPLE.densitySmoothing")):
+        r = DamBreakRun.create(tmp_path / key, N, "MULES", end_time=0.01, env=foam_env,
+                               fv_solution={entry: value})
+        r.run(foam_env)
+        errors = [l for l in r.log.splitlines() if l.startswith("ekijoka: error:")]
+        assert r.returncode == 1
+        assert len(errors) == 1 and f"system/fvSolution: {key}:" in errors[0] and "fix:" in errors[0], r.log[-2000:]
