@@ -37,6 +37,7 @@ Usage
 #include "fvcSmooth.H"
 #include "demCoupling.H"
 #include "inputError.H"
+#include "vofAdvection.H"
 
 int main(int argc, char *argv[])
 {
@@ -55,6 +56,7 @@ int main(int argc, char *argv[])
     #include "createDyMControls.H"
     #include "createFields.H"
     #include "createAlphaFluxes.H"
+    #include "createVofAdvection.H"
     #include "initCorrectPhi.H"
     #include "createUfIfPresent.H"
     #include "createCoupling.H"
