@@ -12,7 +12,6 @@ import numpy as np
 import pytest
 
 from ekijoka._dambreak import METHODS, DamBreakRun
-from foamcase import run
 
 N = 4                 # cells per column width: 60 x 12 cells, h = 14 mm
 END = 1.0             # s of physical time
@@ -33,16 +32,11 @@ def variant_id(v):
     return "-".join([method] + extra).replace(" ", "")
 
 
-def with_cul_library(root, env):
-    run(["foamDictionary", "-entry", "libs", "-set", '("libculSchemes.so")', "system/controlDict"], root, env)
-
-
 @pytest.mark.parametrize("variant", VARIANTS, ids=variant_id)
 def test_real_property_dam_break_one_second(tmp_path, foam_env, variant, record_property):
     method, sol, sch = variant
     r = DamBreakRun.create(tmp_path / "db", N, method, end_time=END, env=foam_env, fv_solution=sol,
                            fv_schemes=sch, max_co=0.5, max_delta_t=0.01)
-    with_cul_library(r.root, foam_env)
     r.run(foam_env)
     assert r.returncode == 0, r.log[-3000:]
     assert not r.has_nan(), "NaN in the log"

@@ -3,7 +3,8 @@
 //  (laminar only) and the predictor's pressure, gravity and surface-tension
 //  terms the smoothed density; with PIMPLE momentumAdvection explicit the
 //  convection is the explicit step of explicitMomentumAdvection.H instead of
-//  fvm::div(rhoPhi, U). With both off (default), it is interFoam's UEqn.H.
+//  fvm::div(rhoPhi, U); with a vofAdvection method the continuity-error
+//  term is added. With all off (default), it is interFoam's UEqn.H.
 
     #include "densitySmoothing.H"
 
@@ -61,6 +62,15 @@
           - fvc::div(muEffP*dev2(T(fvc::grad(U))))
           - fvm::laplacian(muEffP, U)
         );
+    }
+
+    // A vofAdvection method's rhoPhi need not be the flux that changed rho
+    // (CULtangent's is not): interFoam's continuity-error term then keeps
+    // the transport of U non-conservative but correct (METHODS.md §3). For
+    // the conservative methods it is at the level of the solver tolerance.
+    if (vofAdvector.valid())
+    {
+        tConvection.ref() -= fvm::Sp(fvc::ddt(rho) + fvc::div(rhoPhi), U);
     }
 
     fvVectorMatrix UEqn

@@ -18,13 +18,19 @@ G = 9.81
 T_SCALE = np.sqrt(2 * G / A)  # T = t sqrt(2g/a)
 REFERENCE = "MartinMoyce1952_surge_front_n2eq2_a2p25in_PySPH.csv"
 
-# Volume-fraction methods: the solver and the fvSolution/fvSchemes entries that select them.
-# interIbDemFoam's alpha step is interFoam's MULES; isoAdvector runs in stock interIsoFoam
-# until interIbDemFoam selects it.
-METHODS = {
-    "MULES": dict(solver="interIbDemFoam", bounded=True, conservative=True),
-    "isoAdvector": dict(solver="interIsoFoam", bounded=True, conservative=True),
-}
+# Volume-fraction methods: the fvSolution entries that select them in interIbDemFoam. MULES
+# is interFoam's own alpha step (no `method`: the solver is interFoam step for step); the
+# others are the vofAdvection library's. bounded: alpha stays in [0, 1]; conservative: the
+# water volume is kept (CULtangent by its volume correction).
+def _method(name, **kw):
+    sol = {"solvers/alpha.water.*/method": name} if name != "MULES" else {}
+    return dict(solver="interIbDemFoam", fvSolution=sol, bounded=True, conservative=True, **kw)
+
+
+METHODS = {name: _method(name) for name in ("MULES", "isoAdvector", "CUL", "CULtangent")}
+METHODS["CULtangent-uncorrected"] = dict(
+    _method("CULtangent"), conservative=False,
+    fvSolution={"solvers/alpha.water.*/method": "CULtangent", "solvers/alpha.water.*/volumeCorrection": "no"})
 
 
 def reference(root=None):
@@ -64,12 +70,17 @@ class DamBreakRun:
                                f"{', '.join(METHODS)}")
         root = clone_case("damBreakWaterAir", dest)
         self = cls(root, n, method)
-        sets = {("system/blockMeshDict", "nx"): str(15 * n), ("system/blockMeshDict", "ny"): str(3 * n),
-                ("system/controlDict", "endTime"): repr(end_time),
+        # the mesh by text: foamDictionary would expand $nx in blocks before setting it
+        mesh = root / "system/blockMeshDict"
+        text = re.sub(r"^nx\s+\d+;", f"nx      {15 * n};", mesh.read_text(), flags=re.M)
+        mesh.write_text(re.sub(r"^ny\s+\d+;", f"ny      {3 * n};", text, flags=re.M))
+        sets = {("system/controlDict", "endTime"): repr(end_time),
                 ("system/controlDict", "maxCo"): repr(max_co),
                 ("system/controlDict", "maxAlphaCo"): repr(max_co),
                 ("system/controlDict", "maxDeltaT"): repr(max_delta_t),
-                ("system/controlDict", "application"): METHODS[method]["solver"]}
+                ("system/controlDict", "application"): METHODS[method]["solver"],
+                # the CUL face schemes, for a fvSchemes entry like div(rhoPhi,U) Gauss CUL
+                ("system/controlDict", "libs"): '("libculSchemes.so")'}
         for entry, value in {**METHODS[method].get("fvSolution", {}), **(fv_solution or {})}.items():
             sets[("system/fvSolution", entry)] = value
         for entry, value in {**METHODS[method].get("fvSchemes", {}), **(fv_schemes or {})}.items():
@@ -83,8 +94,11 @@ class DamBreakRun:
         if (self.root / "0").exists():
             shutil.rmtree(self.root / "0")
         shutil.copytree(self.root / "0.orig", self.root / "0")
-        for cmd in (["blockMesh"], ["setFields"]):
-            run(cmd, self.root, env)
+        mesh = run(["blockMesh"], self.root, env).stdout
+        cells = int(re.search(r"nCells: (\d+)", mesh).group(1))
+        if self.n and cells != 45 * self.n ** 2:
+            raise EkijokaError(f"{self.root}/system/blockMeshDict: {cells} cells, expected {45 * self.n ** 2}")
+        run(["setFields"], self.root, env)
         start = time.perf_counter()
         proc = run([METHODS[self.method]["solver"]], self.root, env, check=False, timeout=3600)
         self.wall = time.perf_counter() - start

@@ -16,12 +16,15 @@ from .._dambreak import METHODS, DamBreakRun, reference
 from .._errors import EkijokaError
 from .bench_settling import foam_env
 
+DEFAULT_METHODS = ["MULES", "isoAdvector", "CUL", "CULtangent"]
+
 
 def add_parser(sub):
     p = sub.add_parser("bench-dambreak", help="Martin & Moyce dam break: front error vs wall time per method")
     p.add_argument("outdir")
-    p.add_argument("--methods", nargs="+", default=list(METHODS), help=f"default: {' '.join(METHODS)}")
-    p.add_argument("--res", nargs="+", type=int, default=[8, 12, 16], help="cells per column width a (default 8 12 16)")
+    p.add_argument("--methods", nargs="+", default=DEFAULT_METHODS,
+                   help=f"of {' '.join(METHODS)} (default: {' '.join(DEFAULT_METHODS)})")
+    p.add_argument("--res", nargs="+", type=int, default=[4, 8, 12], help="cells per column width a (default 4 8 12)")
     p.add_argument("--end-time", type=float, default=0.5, help="simulated time [s] (default 0.5: T = 9.3)")
     p.add_argument("--set", nargs="*", default=[], metavar="FILE:ENTRY=VALUE",
                    help='extra dictionary entries, e.g. "fvSolution:PIMPLE/densitySmoothing=1"')
