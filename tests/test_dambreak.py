@@ -77,3 +77,34 @@ def test_bad_density_and_momentum_options(tmp_path, foam_env):
         errors = [l for l in r.log.splitlines() if l.startswith("ekijoka: error:")]
         assert r.returncode == 1
         assert len(errors) == 1 and f"system/fvSolution: {key}:" in errors[0] and "fix:" in errors[0], r.log[-2000:]
+
+
+def cul_symbol(c, theta):
+    """Amplification factor of one explicit 1-D CUL step (u > 0, Courant c), MET. §1."""
+    w = (-c * (1 - c * c) / 6, c * (1 + c) * (2 - c) / 2, (1 - c * c) * (2 - c) / 2, -c * (1 - c) * (2 - c) / 6)
+    return sum(wk * np.exp(1j * k * theta) for wk, k in zip(w, (-2, -1, 0, 1)))
+
+
+def test_cul_momentum_implicit_is_stable_but_diffusive():
+    """Why momentumAdvection explicit exists. Von Neumann on a 2-D diagonal flow (c per
+    direction): in interFoam's implicit UEqn (fvm::div: implicit upwind, the CUL face value
+    as a deferred correction from U^n) the step G = (1 + A_up - A_CUL)/(1 + A_up) is
+    stable without sweeps for every c <= 1, while the explicit unsplit step grows (1.28 at
+    c = 0.5, METHODS.md). But the implicit form damps a 16-cell wave far more than the
+    explicit step: the c-terms of CUL assume forward Euler and add their diffusion to
+    backward Euler's."""
+    th = np.linspace(-np.pi, np.pi, 181)
+    tx, ty = np.meshgrid(th, th)
+    for c in (0.1, 0.25, 0.5, 0.75, 1.0):
+        a_cul = (1 - cul_symbol(c, tx)) + (1 - cul_symbol(c, ty))
+        a_up = c * (1 - np.exp(-1j * tx)) + c * (1 - np.exp(-1j * ty))
+        assert np.abs((1 + a_up - a_cul) / (1 + a_up)).max() <= 1 + 1e-12
+        if c >= 0.25:
+            assert np.abs(1 - a_cul).max() > 1.02   # 1.03 at c = 0.25, 1.28 at 0.5
+    # amplitude of a 16-cell wave after it has moved one wavelength, 1-D, c = 0.5
+    c, th16 = 0.5, 2 * np.pi / 16
+    a_up = c * (1 - np.exp(-1j * th16))
+    implicit = abs((1 + a_up - (1 - cul_symbol(c, th16))) / (1 + a_up)) ** (16 / c)
+    explicit = abs(cul_symbol(c, th16)) ** (16 / c)
+    print(f"16-cell wave after one wavelength at c = 0.5: explicit CUL {explicit:.3f}, implicit {implicit:.3f}")
+    assert explicit > 0.98 and implicit < 0.35

@@ -1,6 +1,7 @@
 """The Martin & Moyce (1952) dam break (openfoam-cases/damBreakWaterAir): set a clone up
 for a mesh and a volume-fraction method, run it, and read what it measured: the surge
 front, the water volume, the bounds of alpha and the wall time."""
+import csv
 import re
 import shutil
 import time
@@ -104,7 +105,24 @@ class DamBreakRun:
         self.wall = time.perf_counter() - start
         self.log = proc.stdout + proc.stderr
         (self.root / f"log.{METHODS[self.method]['solver']}").write_text(self.log)
+        (self.root / "wall_time").write_text(f"{self.wall}\n")
         self.returncode = proc.returncode
+        return self
+
+    @classmethod
+    def read(cls, root, n, method):
+        """A finished run, read back (its log, return code 0, wall time)."""
+        self = cls(root, n, method)
+        self.log = (self.root / f"log.{METHODS[method]['solver']}").read_text()
+        wall = self.root / "wall_time"
+        if wall.is_file():
+            self.wall = float(wall.read_text())
+        else:  # an earlier bench-dambreak kept it only in its table
+            table = self.root.parent.parent / "dambreak.csv"
+            with table.open() as f:
+                self.wall = next(float(row["wall_s"]) for row in csv.DictReader(f)
+                                 if row["method"] == method and int(row["cells_per_a"]) == n)
+        self.returncode = 0
         return self
 
     # --- results ------------------------------------------------------------------

@@ -29,6 +29,8 @@ def add_parser(sub):
     p.add_argument("--set", nargs="*", default=[], metavar="FILE:ENTRY=VALUE",
                    help='extra dictionary entries, e.g. "fvSolution:PIMPLE/densitySmoothing=1"')
     p.add_argument("--label", default="", help="suffix for the method names in the table (with --set)")
+    p.add_argument("--report", action="store_true",
+                   help="no runs: re-read the runs in OUTDIR/cases (wall times from their wall_time files)")
     p.add_argument("--vof-table", help="CSV of interface benchmarks (method, mesh, test, error, wall_s) for the Pareto plot")
 
 
@@ -45,13 +47,31 @@ def _extra(sets):
     return out
 
 
+def shifted_error(r: DamBreakRun):
+    """The front error after the best delay T0 of the simulation (within +-1): Martin &
+    Moyce's start (the gate's release) is uncertain, and numerical fronts lead it.
+    Returns (rms [a], T0)."""
+    from .._dambreak import A, T_SCALE
+    ref = reference()
+    tf = r.front()
+    T, Z = tf[:, 0] * T_SCALE, tf[:, 1] / A
+    best = (float("inf"), 0.0)
+    for t0 in np.linspace(-1, 1, 201):
+        keep = ref[:, 0] - t0 <= T[-1]
+        dz = np.interp(ref[keep, 0] - t0, T, Z, left=1.0) - ref[keep, 1]
+        best = min(best, (float(np.sqrt(np.mean(dz ** 2))), float(t0)))
+    return best
+
+
 def summarise(r: DamBreakRun, label=""):
     err = r.front_error()
+    shifted, t0 = shifted_error(r)
     vol = r.volume()
     bounds = r.alpha_bounds()
     dz = err[:, 2] - err[:, 1]
     return dict(method=r.method + label, mesh=f"{15 * r.n}x{3 * r.n}", cells_per_a=r.n,
                 front_rms=float(np.sqrt(np.mean(dz ** 2))), front_bias=float(np.mean(dz)),
+                shifted_rms=shifted, shift_T=t0,
                 points=len(err), volume_drift=float(np.max(np.abs(vol[:, 1] / vol[0, 1] - 1))),
                 alpha_min=float(bounds[:, 1].min()), alpha_max=float(bounds[:, 2].max()),
                 steps=r.steps(), end_time=r.end_time(), wall_s=r.wall)
@@ -64,10 +84,11 @@ def pareto(rows, key="front_rms"):
 
 
 def table(rows):
-    lines = ["| method | mesh | cells/a | front error rms [a] | front bias [a] | volume drift | "
-             "alpha min | alpha max | steps | wall time [s] |", "|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| method | mesh | cells/a | front error rms [a] | front bias [a] | rms after delay [a] | delay T0 | "
+             "volume drift | alpha min | alpha max − 1 | steps | wall time [s] |", "|---" * 12 + "|"]
     lines += [f"| {r['method']} | {r['mesh']} | {r['cells_per_a']} | {r['front_rms']:.3f} | "
-              f"{r['front_bias']:+.3f} | {r['volume_drift']:.1e} | {r['alpha_min']:.1e} | "
+              f"{r['front_bias']:+.3f} | {r['shifted_rms']:.3f} | {r['shift_T']:+.2f} | "
+              f"{r['volume_drift']:.1e} | {r['alpha_min']:.1e} | "
               f"{r['alpha_max'] - 1:+.1e} | {r['steps']} | {r['wall_s']:.0f} |" for r in rows]
     return "\n".join(lines) + "\n"
 
@@ -87,12 +108,16 @@ def run(args):
     extra = _extra(args.set)
     rows, runs = [], []
     for method, n in itertools.product(args.methods, args.res):
-        r = DamBreakRun.create(out / "cases" / f"{method}{args.label}-n{n}", n, method,
-                               end_time=args.end_time, env=env, fv_solution=extra["fvSolution"],
-                               fv_schemes=extra["fvSchemes"])
-        r.run(env)
+        root = out / "cases" / f"{method}{args.label}-n{n}"
+        if args.report:
+            r = DamBreakRun.read(root, n, method)
+        else:
+            r = DamBreakRun.create(root, n, method, end_time=args.end_time, env=env,
+                                   fv_solution=extra["fvSolution"], fv_schemes=extra["fvSchemes"])
+            r.run(env)
         if r.returncode != 0 or r.has_nan():
-            raise EkijokaError(f"{r.root}/log.{METHODS[method]['solver']}: the run failed at t = {r.end_time()}")
+            raise EkijokaError(f"{r.root}/log.{METHODS[method]['solver']}: the run failed at t = {r.end_time()}; "
+                               "fix: see the log")
         runs.append(r)
         rows.append(summarise(r, args.label))
         print(rows[-1], flush=True)
