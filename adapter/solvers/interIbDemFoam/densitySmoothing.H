@@ -5,9 +5,10 @@
 //  makes the density and viscosity of those terms, as the seed does for large
 //  density ratios; transport (ddt(rho,U), div(rhoPhi,U)) keeps the sharp rho,
 //  so mass and momentum stay consistent with the alpha fluxes. One pass on a
-//  uniform Cartesian mesh is the 1-2-1 filter in each direction (variance
-//  1/2 cell^2 per direction and pass): N passes widen a sharp interface's
-//  10-90 % thickness to about 1.8 sqrt(N) cells.
+//  uniform Cartesian mesh in D dimensions is alpha/2 plus 1/(4D) of each
+//  neighbour: across a plane interface a filter of variance 1/(2D) cell^2,
+//  so N passes spread a sharp step over a 10-90 % thickness of
+//  2.56 sqrt(N/(2D)) cells (1.3 sqrt(N) in 2D, 1.0 sqrt(N) in 3D).
 //
 //  Defines: densitySmoothing (passes), rhoP (the pressure density) and
 //  rhoRatio = rho/rhoP (1 when off), which scales 1/A in pEqn.H so that the

@@ -31,7 +31,7 @@ def add_parser(sub):
     p.add_argument("--label", default="", help="suffix for the method names in the table (with --set)")
     p.add_argument("--report", action="store_true",
                    help="no runs: re-read the runs in OUTDIR/cases (wall times from their wall_time files)")
-    p.add_argument("--vof-table", help="CSV of interface benchmarks (method, mesh, test, error, wall_s) for the Pareto plot")
+    p.add_argument("--vof-table", help="results.csv of ekijoka bench-vof (Zalesak, Rider-Kothe) to fold into the Pareto plot")
 
 
 def _extra(sets):
@@ -153,10 +153,15 @@ def run(args):
 def write_pareto(out, rows, vof_table, plt):
     """Error against wall time: the dam break (front error) and, if given, the interface
     advection tests (their own error), one panel each, Pareto-optimal runs joined."""
-    panels = {"dam break: front error rms [a]": [dict(r, error=r["front_rms"]) for r in rows]}
+    # the front error after the best start delay: the raw error mixes the method's error
+    # with the experiment's release delay, which all converged runs share (see README)
+    panels = {"dam break: front rms after delay [a]": [dict(r, error=r["shifted_rms"]) for r in rows]}
     if vof_table:
         with open(vof_table) as f:
             for r in csv.DictReader(f):
+                if "benchmark" in r:  # ekijoka bench-vof's results.csv
+                    r = dict(test=r["benchmark"], error_kind="E1", method=r["method"], mesh=f"{r['n']}^2",
+                             error=r["e1"], wall_s=r["wall_time"])
                 panels.setdefault(f"{r['test']}: {r.get('error_kind', 'error')}", []).append(
                     dict(method=r["method"], mesh=r["mesh"], error=float(r["error"]),
                          wall_s=float(r["wall_s"])))
