@@ -1,10 +1,10 @@
 //- interFoam's UEqn.H (v1912) with the density treatment of densitySmoothing.H:
 //  with densitySmoothing on, the viscous term takes the smoothed viscosity
-//  (laminar only) and the predictor's pressure, gravity and surface-tension
-//  terms the smoothed density; with PIMPLE momentumAdvection explicit the
-//  convection is the explicit step of explicitMomentumAdvection.H instead of
-//  fvm::div(rhoPhi, U); with a vofAdvection method the continuity-error
-//  term is added. With all off (default), it is interFoam's UEqn.H.
+//  (plus the sharp rho nut of a turbulence model) and the predictor's
+//  pressure, gravity and surface-tension terms the smoothed density; with
+//  PIMPLE momentumAdvection explicit the convection is the explicit step of
+//  explicitMomentumAdvection.H instead of fvm::div(rhoPhi, U); with a
+//  vofAdvection method the continuity-error term is added. With all off (default), it is interFoam's UEqn.H.
 
     #include "densitySmoothing.H"
 
