@@ -37,6 +37,8 @@ Usage
 #include "CorrectPhi.H"
 #include "fvcSmooth.H"
 #include "demCoupling.H"
+#include "inputError.H"
+#include "vofAdvection.H"
 
 int main(int argc, char *argv[])
 {
@@ -56,6 +58,7 @@ int main(int argc, char *argv[])
     #include "createDyMControls.H"
     #include "createFields.H"
     #include "createAlphaFluxes.H"
+    #include "createVofAdvection.H"
     #include "initCorrectPhi.H"
     #include "createUfIfPresent.H"
     #include "createCoupling.H"

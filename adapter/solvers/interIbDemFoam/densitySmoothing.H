@@ -1,0 +1,42 @@
+//- The density function seen by the pressure and viscous terms (Ekijoka).
+//
+//  With PIMPLE { densitySmoothing N; } (N >= 1 passes; default 0 = off) the
+//  volume fraction is smoothed by N passes of a face-average filter before it
+//  makes the density and viscosity of those terms, as the seed does for large
+//  density ratios; transport (ddt(rho,U), div(rhoPhi,U)) keeps the sharp rho,
+//  so mass and momentum stay consistent with the alpha fluxes. One pass on a
+//  uniform Cartesian mesh in D dimensions is alpha/2 plus 1/(4D) of each
+//  neighbour: across a plane interface a filter of variance 1/(2D) cell^2,
+//  so N passes spread a sharp step over a 10-90 % thickness of
+//  2.56 sqrt(N/(2D)) cells (1.3 sqrt(N) in 2D, 1.0 sqrt(N) in 3D).
+//
+//  Defines: densitySmoothing (passes), rhoP (the pressure density) and
+//  rhoRatio = rho/rhoP (1 when off), which scales 1/A in pEqn.H so that the
+//  pressure, gravity and surface-tension accelerations are divided by rhoP.
+
+const label densitySmoothing =
+    pimple.dict().getOrDefault<label>("densitySmoothing", 0);
+
+if (densitySmoothing < 0)
+{
+    ekijoka::inputError
+    (
+        "system/fvSolution", "PIMPLE.densitySmoothing",
+        "negative number of passes " + Foam::name(densitySmoothing),
+        "give the number of smoothing passes (0 = off, 1 or 2 typical)"
+    );
+}
+
+tmp<volScalarField> tAlphaP(alpha1);
+for (label pass = 0; pass < densitySmoothing; ++pass)
+{
+    tAlphaP = fvc::average(fvc::interpolate(tAlphaP()));
+}
+const volScalarField& alphaP = tAlphaP();
+
+volScalarField rhoP("rhoP", alphaP*rho1 + (scalar(1) - alphaP)*rho2);
+if (densitySmoothing == 0)
+{
+    rhoP = rho;   // bit for bit interFoam's rho when off
+}
+const volScalarField rhoRatio("rhoRatio", rho/rhoP);
