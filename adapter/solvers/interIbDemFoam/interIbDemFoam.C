@@ -36,6 +36,7 @@ Usage
 #include "CorrectPhi.H"
 #include "fvcSmooth.H"
 #include "demCoupling.H"
+#include "vofAdvection.H"
 
 int main(int argc, char *argv[])
 {
@@ -54,6 +55,7 @@ int main(int argc, char *argv[])
     #include "createDyMControls.H"
     #include "createFields.H"
     #include "createAlphaFluxes.H"
+    #include "createVofAdvection.H"
     #include "initCorrectPhi.H"
     #include "createUfIfPresent.H"
     #include "createCoupling.H"
