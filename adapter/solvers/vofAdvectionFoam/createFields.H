@@ -21,6 +21,7 @@ surfaceScalarField phi
     mesh,
     dimensionedScalar(dimVolume/dimTime, Zero)
 );
+phi.setOriented();  // a flux: its sign follows the face normal
 
 streamFunction flow(mesh.solutionDict().subDict("prescribedVelocity"));
 flow.set(runTime.value(), U, phi);

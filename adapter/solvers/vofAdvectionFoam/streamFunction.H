@@ -27,6 +27,7 @@ class streamFunction
     word type_;
     vector origin_;
     scalar omega_;
+    scalar radius_;
     scalar period_;
 
     //- Time factor of singleVortex
@@ -42,6 +43,7 @@ public:
         type_(dict.get<word>("type")),
         origin_(dict.getOrDefault<vector>("origin", vector(0.5, 0.5, 0))),
         omega_(dict.getOrDefault<scalar>("omega", 0)),
+        radius_(dict.getOrDefault<scalar>("radius", GREAT)),
         period_(dict.getOrDefault<scalar>("period", 1))
     {
         if (type_ != "rotation" && type_ != "singleVortex")
@@ -58,7 +60,9 @@ public:
         using constant::mathematical::pi;
         if (type_ == "rotation")
         {
-            return -0.5*omega_*(sqr(p.x() - origin_.x()) + sqr(p.y() - origin_.y()));
+            const scalar r2 =
+                sqr(p.x() - origin_.x()) + sqr(p.y() - origin_.y());
+            return -0.5*omega_*min(r2, sqr(radius_));
         }
         return sqr(sin(pi*p.x()))*sqr(sin(pi*p.y()))*timeFactor(t)/pi;
     }
@@ -68,7 +72,8 @@ public:
         using constant::mathematical::pi;
         if (type_ == "rotation")
         {
-            return omega_*vector(-(p.y() - origin_.y()), p.x() - origin_.x(), 0);
+            const vector r(p.x() - origin_.x(), p.y() - origin_.y(), 0);
+            return (magSqr(r) < sqr(radius_) ? omega_ : 0)*vector(-r.y(), r.x(), 0);
         }
         const scalar f = timeFactor(t);
         return f*vector

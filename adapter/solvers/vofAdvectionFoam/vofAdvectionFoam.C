@@ -31,10 +31,13 @@ Usage
         type    rotation;       // rotation | singleVortex
         origin  (0.5 0.5 0);    // rotation: centre
         omega   6.283185307;    // rotation: rad/s, anticlockwise about z
+        radius  0.5;            // rotation: at rest beyond (default: none)
         period  8;              // singleVortex: reversal period T
     }
     \endverbatim
-    rotation: psi = -omega/2 |x - origin|^2 (solid-body rotation).
+    rotation: psi = -omega/2 min(|x - origin|, radius)^2: solid-body rotation
+    inside the radius, at rest beyond it, so that with radius 0.5 about the
+    centre of the unit square no flux crosses its walls (a closed box).
     singleVortex (LeVeque 1996, Rider & Kothe 1998) on the unit square:
     psi = sin^2(pi x) sin^2(pi y) cos(pi t/T)/pi.
 

@@ -16,8 +16,10 @@ from ._foam import read_internal_field, time_dirs
 
 HEADER = "FoamFile {{ version 2.0; format ascii; class {cls}; object {obj}; }}\n\n"
 METHODS = ("MULES", "isoAdvector", "CUL", "CULtangent")
-# Keys for every method in one dictionary: each method reads its own (vofAdvection.H)
-ALPHA_KEYS = ("nAlphaCorr 2; cAlpha 1; MULESCorr no; nLimiterIter 3; "
+# Keys for every method in one dictionary: each method reads its own (vofAdvection.H).
+# MULES: explicit, one pass; nLimiterIter 10 because 3 (interFoam's usual) leaves
+# undershoots of 1e-4 here, and a second pass (nAlphaCorr 2) without MULESCorr is unbounded
+ALPHA_KEYS = ("nAlphaCorr 1; cAlpha 1; MULESCorr no; nLimiterIter 10; "
               "isoFaceTol 1e-8; surfCellTol 1e-8; nAlphaBounds 3; snapTol 1e-12; clip true;")
 
 
@@ -77,7 +79,7 @@ class Benchmark:
 
 ZALESAK = Benchmark(
     "zalesak", slotted_disk(), slotted_disk_perimeter(),
-    "type rotation; origin (0.5 0.5 0); omega %r;" % (2 * np.pi), 1.0, 2 * np.pi * np.sqrt(0.5))
+    "type rotation; origin (0.5 0.5 0); omega %r; radius 0.5;" % (2 * np.pi), 1.0, np.pi)
 RIDER_KOTHE = Benchmark(
     "riderKothe", disk(), 2 * np.pi * 0.15, "type singleVortex; period 8;", 8.0, 1.0, (4.0,))
 BENCHMARKS = {b.name: b for b in (ZALESAK, RIDER_KOTHE)}

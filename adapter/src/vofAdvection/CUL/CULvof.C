@@ -7,7 +7,7 @@
 #include "addToRunTimeSelectionTable.H"
 #include "surfaceInterpolationScheme.H"
 #include "fvcSurfaceIntegrate.H"
-#include "IStringStream.H"
+#include "ITstream.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -45,8 +45,9 @@ Foam::tmp<Foam::surfaceScalarField> Foam::CULvof::sweep
     const scalarField& dilatationFactor
 ) const
 {
-    // The scheme is fixed by the method, not read from fvSchemes
-    IStringStream schemeData(scheme);
+    // The scheme is fixed by the method, not read from fvSchemes; a token
+    // stream, as fvSchemes gives, ends after the name (no gradient entry)
+    ITstream schemeData(scheme, tokenList(1, token(scheme)));
     tmp<surfaceScalarField> tff
     (
         surfaceInterpolationScheme<scalar>::New(mesh_, phiS, schemeData)

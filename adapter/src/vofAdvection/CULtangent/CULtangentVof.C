@@ -9,6 +9,8 @@
 #include "emptyFvPatchFields.H"
 #include "inputError.H"
 #include "mathematicalConstants.H"
+#include "uncorrectedSnGrad.H"
+#include "fvcSurfaceIntegrate.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -120,21 +122,34 @@ void Foam::CULtangentVof::correctVolume(const scalar target)
         {
             break;
         }
-        const scalarField w(alpha*(1 - alpha));
+        // The interface band: cells that differ from a face neighbour (both
+        // sides of a sharp step), with the room left towards 1 or 0
+        const scalarField band
+        (
+            pos
+            (
+                fvc::surfaceSum
+                (
+                    mag(fv::uncorrectedSnGrad<scalar>(mesh_).snGrad(alpha1_))
+                )().primitiveField()
+              - SMALL
+            )
+        );
+        const scalarField w(dV > 0 ? band*(1 - alpha) : band*alpha);
         const scalar sumWV = gSum(w*V);
         if (sumWV <= VSMALL)
         {
             WarningInFunction
-                << "no interface cell left: volume error " << dV
+                << "no interface cell: volume error " << dV
                 << " not corrected" << endl;
             break;
         }
-        // |k| <= 1 keeps alpha + k alpha (1 - alpha) within [0, 1]
+        // |k| <= 1 keeps alpha + k w within [0, 1]
         const scalar k = max(min(dV/sumWV, 1.0), -1.0);
         alpha += k*w;
+        alpha1_.correctBoundaryConditions();
         lastCorrection_ += k*sumWV;
     }
-    alpha1_.correctBoundaryConditions();
 }
 
 

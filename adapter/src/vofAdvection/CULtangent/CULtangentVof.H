@@ -26,13 +26,15 @@ Description
     update is not conservative (thin features lose volume, the clipping
     adds or removes some). After each step the volume is put back to
     V* = V^n - deltaT sum_boundary(alphaPhi): the difference dV = V* - V is
-    added in the interface cells in proportion to w = alpha (1 - alpha),
-    alpha += k w with k = dV/sum(w V), which moves the interface a little
-    along its normal where it is and leaves the pure cells alone. |k| <= 1
-    keeps alpha in [0, 1]; a larger k is applied in up to 5 passes. Cost:
-    O(cells) and two global sums per step (measured in the README). With
-    no interface cell left (all 0 or 1) nothing can be corrected and the
-    drift is reported.
+    spread over the interface band (the cells that differ from a face
+    neighbour, on both sides of even a sharp step) in proportion to the
+    room each has, w = 1 - alpha to add volume, w = alpha to remove it:
+    alpha += k w with k = dV/sum(w V). This moves the interface a little
+    along its normal where it is and leaves the pure cells away from it
+    alone; |k| <= 1 keeps alpha in [0, 1], a larger k is applied in up to 5
+    passes (the band grows by a cell each). Cost: O(cells), one snGrad and
+    two global sums per pass (measured in the README). With no band (all
+    0 or all 1) nothing can be corrected and a warning is printed.
 
     alphaPhi (for rhoPhi) is the flux of the face value 1/2 + atan(H_f)/pi,
     with H_f the CUL face value of H in each sweep. It is not the flux that

@@ -41,6 +41,8 @@ Foam::MULESvof::MULESvof
     deltaN_("deltaN", 1e-8/cbrt(average(alpha1.mesh().V())))
 {
     checkKeys();
+    // The predictor's flux (MULESCorr), as interFoam's createFields.H asks
+    mesh_.setFluxRequired(alpha1_.name());
     for (const word key : {"icAlpha", "scAlpha"})
     {
         if (dict.getOrDefault<scalar>(key, 0) != 0)
