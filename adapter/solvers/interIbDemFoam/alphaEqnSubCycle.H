@@ -60,6 +60,12 @@ else
         << "  Min(" << alpha1.name() << ") = " << min(alpha1).value()
         << "  Max(" << alpha1.name() << ") = " << max(alpha1).value()
         << endl;
+    {
+        // The volume to 17 digits: its drift is what a method is judged by
+        const label precision = Info().precision(17);
+        Info<< "vofAdvection: phase-1 volume " << vofAdvector->volume() << endl;
+        Info().precision(precision);
+    }
 
     rho == alpha1*rho1 + alpha2*rho2;
 }

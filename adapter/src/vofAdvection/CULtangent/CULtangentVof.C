@@ -67,6 +67,7 @@ Foam::CULtangentVof::CULtangentVof
         dimensionedScalar(dimless, Zero),
         tangentPatchTypes(alpha1)
     ),
+    alphaOut_(alpha1.size(), -1),  // no cell is as we left it: all from alpha
     lastCorrection_(0)
 {
     if (!(epsilon_ > 0 && epsilon_ < 0.5))
@@ -115,28 +116,34 @@ void Foam::CULtangentVof::correctVolume(const scalar target)
     const scalar tol = 1e-14*gSum(V);
 
     lastCorrection_ = 0;
-    for (label pass = 0; pass < 5; ++pass)
+    for (label pass = 0; pass < 20; ++pass)
     {
         const scalar dV = target - volume();
         if (mag(dV) <= tol)
         {
             break;
         }
-        // The interface band: cells that differ from a face neighbour (both
-        // sides of a sharp step), with the room left towards 1 or 0
-        const scalarField band
-        (
-            pos
+        // The interface cells, weighted by alpha (1 - alpha); a step with
+        // no partial cell left: the band of cells that differ from a face
+        // neighbour, weighted by the room they have towards 1 or 0
+        scalarField w(alpha*(1 - alpha));
+        scalar sumWV = gSum(w*V);
+        if (sumWV <= VSMALL)
+        {
+            const scalarField band
             (
-                fvc::surfaceSum
+                pos
                 (
-                    mag(fv::uncorrectedSnGrad<scalar>(mesh_).snGrad(alpha1_))
-                )().primitiveField()
-              - SMALL
-            )
-        );
-        const scalarField w(dV > 0 ? band*(1 - alpha) : band*alpha);
-        const scalar sumWV = gSum(w*V);
+                    fvc::surfaceSum
+                    (
+                        mag(fv::uncorrectedSnGrad<scalar>(mesh_).snGrad(alpha1_))
+                    )().primitiveField()
+                  - SMALL
+                )
+            );
+            w = dV > 0 ? band*(1 - alpha) : band*alpha;
+            sumWV = gSum(w*V);
+        }
         if (sumWV <= VSMALL)
         {
             WarningInFunction
@@ -158,9 +165,22 @@ void Foam::CULtangentVof::correctVolume(const scalar target)
 void Foam::CULtangentVof::advect()
 {
     const scalar V0 = volume();
+    const scalar Hmax = 1/Foam::tan(0.5*constant::mathematical::pi*epsilon_);
+    scalarField& alpha = alpha1_.primitiveFieldRef();
+    scalarField& H = H_.primitiveFieldRef();
 
-    H_.primitiveFieldRef() = toH(alpha1_.primitiveField());
-    H_.correctBoundaryConditions();
+    // H from alpha where alpha is not what the last step left
+    {
+        const scalarField Hnew(toH(alpha));
+        forAll(H, celli)
+        {
+            if (alpha[celli] != alphaOut_[celli])
+            {
+                H[celli] = Hnew[celli];
+            }
+        }
+        H_.correctBoundaryConditions();
+    }
 
     alphaPhi_ = dimensionedScalar(alphaPhi_.dimensions(), Zero);
     for (const label s : sweeps_.order())
@@ -171,11 +191,12 @@ void Foam::CULtangentVof::advect()
         alphaPhi_ += phiS*(0.5 + atan(Hf)/constant::mathematical::pi);
     }
 
-    // Back to alpha, clipped to 0 and 1 within epsilon of them
-    scalarField& alpha = alpha1_.primitiveFieldRef();
-    alpha = toAlpha(H_.primitiveField());
-    alpha *= pos0(alpha - epsilon_);
-    alpha = max(alpha, pos0(alpha - (1 - epsilon_)));
+    // Clip H to its bound; alpha from H, 0 or 1 where H is at the bound
+    H = max(min(H, Hmax), -Hmax);
+    H_.correctBoundaryConditions();
+    alpha = toAlpha(H);
+    alpha *= pos(H + Hmax*(1 - 1e-12));
+    alpha = max(alpha, pos0(H - Hmax*(1 - 1e-12)));
     alpha1_.correctBoundaryConditions();
 
     if (volumeCorrection_)
@@ -190,8 +211,23 @@ void Foam::CULtangentVof::advect()
             }
         }
         reduce(boundaryOut, sumOp<scalar>());
+
+        const scalarField before(alpha);
         correctVolume(V0 - mesh_.time().deltaTValue()*boundaryOut);
+
+        // The corrected cells carry on from their new alpha
+        const scalarField Hnew(toH(alpha));
+        forAll(H, celli)
+        {
+            if (alpha[celli] != before[celli])
+            {
+                H[celli] = Hnew[celli];
+            }
+        }
+        H_.correctBoundaryConditions();
     }
+
+    alphaOut_ = alpha;
 }
 
 

@@ -16,24 +16,31 @@ Description
 
         H <- H - deltaT [div(phi_s, H) - H div(phi_s)]   (H before the sweep),
 
-    and mapped back, alpha = 1/2 + atan(H)/pi, which is in (0, 1) for any H.
+    then |H| is clipped to cot(pi epsilon/2) and alpha = 1/2 + atan(H)/pi.
 
-    Clipping: alpha within epsilon of 0 or 1 is set to 0 or 1. Without it
-    the cubic's ripples in H (|H| well below cot(pi epsilon/2) next to the
-    interface) would leave a mist of alpha ~ 1e-3 around the interface.
+    H is the state: it is kept from step to step, and recomputed from alpha
+    only in cells where alpha was changed from outside (a PIMPLE iteration
+    resetting alpha, the first step) or by the volume correction. Mapping
+    the sharp alpha back and forth every step instead would lose the small
+    values at the leading edge of a moving step and freeze the interface
+    at low Courant numbers.
+
+    Clipping: where |H| reaches its bound, alpha is set to 0 or 1 (it is
+    within epsilon/2 of them); elsewhere alpha keeps its value from H.
 
     Volume correction (volumeCorrection yes, default). The transformed
     update is not conservative (thin features lose volume, the clipping
     adds or removes some). After each step the volume is put back to
     V* = V^n - deltaT sum_boundary(alphaPhi): the difference dV = V* - V is
-    spread over the interface band (the cells that differ from a face
-    neighbour, on both sides of even a sharp step) in proportion to the
-    room each has, w = 1 - alpha to add volume, w = alpha to remove it:
-    alpha += k w with k = dV/sum(w V). This moves the interface a little
-    along its normal where it is and leaves the pure cells away from it
-    alone; |k| <= 1 keeps alpha in [0, 1], a larger k is applied in up to 5
-    passes (the band grows by a cell each). Cost: O(cells), one snGrad and
-    two global sums per pass (measured in the README). With no band (all
+    spread over the interface cells in proportion to w = alpha (1 - alpha),
+    alpha += k w with k = dV/sum(w V): the partial cells fill or drain, which
+    moves the interface a little along its normal where it is, and the pure
+    cells are left alone. |k| <= 1 keeps alpha in [0, 1]; a larger k is
+    applied in up to 20 passes. If no partial cell is left (a sharp step),
+    the band of cells that differ from a face neighbour takes it, in
+    proportion to its room (1 - alpha to add, alpha to remove). H is then
+    recomputed in the corrected cells. Cost: O(cells) and two global sums
+    per pass (measured in the README). With no band at all (all
     0 or all 1) nothing can be corrected and a warning is printed.
 
     alphaPhi (for rhoPhi) is the flux of the face value 1/2 + atan(H_f)/pi,
@@ -83,8 +90,11 @@ class CULtangentVof
 
         Switch volumeCorrection_;
 
-        //- The transformed field (alpha1's patch types)
+        //- The transformed field (alpha1's patch types), kept between steps
         volScalarField H_;
+
+        //- alpha1 as the last advect() left it (to see outside changes)
+        scalarField alphaOut_;
 
         //- Volume added by the last correction (diagnostics)
         scalar lastCorrection_;
