@@ -55,6 +55,7 @@ def test_method_mules_is_stock_interfoam(stock, tmp_path, foam_env):
     b = read_internal_field(ours / f"{END:g}/alpha.water")
     initial = read_internal_field(stock / "0/alpha.water")
     assert np.abs(a - initial).max() > 0.5  # the water has moved
+    print(f"damBreak, method MULES - stock: {np.abs(a - b).max():.1e}")
     # Same operations in the same order as interFoam's alphaEqn.H (MULESCorr yes, 2 passes)
     assert np.abs(a - b).max() < 1e-12, np.abs(a - b).max()
 
@@ -70,6 +71,7 @@ def test_methods_run_the_dambreak(stock, tmp_path, foam_env, method):
     assert alpha.min() >= -1e-6 and alpha.max() <= 1 + 1e-6, (alpha.min(), alpha.max())
     v = volumes(case)
     drift = np.abs(v - v[0]).max() / v[0]
+    print(f"damBreak {method}: alpha in [{alpha.min():.1e}, 1 + {alpha.max() - 1:.1e}], volume drift {drift:.1e}")
     # No water reaches the open top by END, so the volume is kept: to the pressure
     # solver's tolerance for the conservative ones, to 0.1 % for CULtangent
     assert drift < 1e-3 if method == "CULtangent" else drift < 1e-6, drift

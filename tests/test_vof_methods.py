@@ -42,6 +42,7 @@ def test_volume_is_kept(runs, method):
     # The flux is divergence-free to round-off, so the conservative methods keep the
     # volume to round-off (observed <= 1e-10, isoAdvector's own tolerances 1e-8 on the
     # face cut); CULtangent is kept by its correction, to 0.1 % as stated (observed ~1e-14)
+    print(f"{method}: volume drift {drift:.1e}")
     assert drift < (1e-3 if method == "CULtangent" else 1e-10), drift
     # ... and the shape did move (the test is not of a field at rest)
     moved = np.abs(runs[method].alpha() - area_fractions(RIDER_KOTHE.shape, N)).sum() / N**2
@@ -52,12 +53,14 @@ def test_tangent_needs_its_correction(runs):
     rec = runs["CULtangent (no correction)"].record()
     drift = np.abs(rec["volume"] - rec["volume"][0]).max() / rec["volume"][0]
     # Without it the transformed update loses volume (thin features, clipping)
+    print(f"CULtangent without correction: volume drift {drift:.1e}")
     assert drift > 1e-3, drift
 
 
 @pytest.mark.parametrize("method", METHODS + ("CULtangent (no correction)",))
 def test_alpha_stays_bounded(runs, method):
     rec = runs[method].record()
+    print(f"{method}: alpha in [{rec['min'].min():.1e}, 1 + {rec['max'].max() - 1:.1e}]")
     assert rec["min"].min() >= -1e-6 and rec["max"].max() <= 1 + 1e-6, (rec["min"].min(), rec["max"].max())
 
 
@@ -78,6 +81,7 @@ def test_two_ranks_match_serial(runs, tmp_path, foam_env, method):
     case.run(env=foam_env, nprocs=2)
     serial = runs[method].alpha()
     diff = np.abs(case.alpha() - serial).max()
+    print(f"{method}: 2 ranks - serial {diff:.1e}")
     assert diff < 1e-10, diff
 
 
