@@ -16,3 +16,8 @@ def foam_env():
     out = subprocess.run(["bash", "-c", f". '{bashrc}' && env -0"], capture_output=True, check=True).stdout
     env = dict(item.split("=", 1) for item in out.decode().split("\0") if "=" in item)
     return env
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "stability: the hard cases of the stability suite "
+                            "(tests/test_stability.py; select with -m stability)")

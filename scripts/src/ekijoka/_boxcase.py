@@ -15,9 +15,11 @@ def foam_file(path: Path, body: str, cls="dictionary"):
     path.write_text(HEADER.format(cls=cls, obj=path.name) + body)
 
 
-def deck_header(lo, hi, dt=1e-5, gravity=(0, 0, -1), g=9.81, periodic="f f f"):
+def deck_header(lo, hi, dt=1e-5, gravity=(0, 0, -1), g=9.81, periodic="f f f",
+                kn=1.0e4, kt=2.5e3, gamman=0.5, gammat=0.25, friction=0.5):
     """The start of a LIGGGHTS deck for a box lo-hi with gravity and the coupling fixes
-    expected by interIbDemFoam (contacts: linear spring-dashpot)."""
+    expected by interIbDemFoam (contacts: linear spring-dashpot, kn kt in N/m, gamman
+    gammat in N s/m)."""
     gx, gy, gz = gravity
     return f"""atom_style granular
 atom_modify map array
@@ -29,11 +31,11 @@ region box block {lo[0]} {hi[0]} {lo[1]} {hi[1]} {lo[2]} {hi[2]} units box
 create_box 1 box
 neighbor 0.001 bin
 neigh_modify delay 0
-fix kn all property/global kn peratomtypepair 1 1.0e4
-fix kt all property/global kt peratomtypepair 1 2.5e3
-fix cn all property/global gamman_abs peratomtypepair 1 0.5
-fix ct all property/global gammat_abs peratomtypepair 1 0.25
-fix mu all property/global coefficientFriction peratomtypepair 1 0.5
+fix kn all property/global kn peratomtypepair 1 {kn!r}
+fix kt all property/global kt peratomtypepair 1 {kt!r}
+fix cn all property/global gamman_abs peratomtypepair 1 {gamman!r}
+fix ct all property/global gammat_abs peratomtypepair 1 {gammat!r}
+fix mu all property/global coefficientFriction peratomtypepair 1 {friction!r}
 pair_style gran model hooke/stiffness tangential history absolute_damping on
 pair_coeff * *
 timestep {dt!r}
@@ -71,6 +73,9 @@ class BoxCase:
     sigma: float = 0.07
     empty_z: bool = False       # 2D: front and back (z) empty, one cell thick
     water_level: float = None   # water below this z (setFields), air above; None: all water
+    water_box: tuple = None     # ((lo), (hi)): water inside this box, air elsewhere (setFields)
+    max_co: float = 0.5         # maxCo and maxAlphaCo of an adjustable step
+    alpha_controls: str = "nAlphaCorr 1; nAlphaSubCycles 1; cAlpha 1; MULESCorr no; nLimiterIter 3;"
     transport: str = ("water { transportModel Newtonian; nu 1e-06; rho 1000; }\n"
                       "air { transportModel Newtonian; nu 1.48e-05; rho 1; }")
     env: dict = field(default_factory=dict)
@@ -115,7 +120,8 @@ startFrom startTime; startTime 0; stopAt endTime; endTime {self.end_time!r};
 deltaT {self.delta_t!r}; writeControl {self.write_control}; writeInterval {self.write_interval!r};
 purgeWrite 0; writeFormat ascii; writePrecision 12; writeCompression off;
 timeFormat general; timePrecision 12; runTimeModifiable no;
-adjustTimeStep {'yes' if self.adjust_time_step else 'no'}; maxCo 0.5; maxAlphaCo 0.5; maxDeltaT 1;
+adjustTimeStep {'yes' if self.adjust_time_step else 'no'}; maxCo {self.max_co!r}; maxAlphaCo {self.max_co!r};
+maxDeltaT 1;
 {self.extra_control}
 """)
         foam_file(r / "system/fvSchemes", """ddtSchemes { default Euler; }
@@ -127,7 +133,7 @@ interpolationSchemes { default linear; }
 snGradSchemes { default corrected; }
 """)
         foam_file(r / "system/fvSolution", """solvers {
- "alpha.water.*" { nAlphaCorr 1; nAlphaSubCycles 1; cAlpha 1; MULESCorr no; nLimiterIter 3;
+ "alpha.water.*" { %s
    solver smoothSolver; smoother symGaussSeidel; tolerance 1e-8; relTol 0; }
  "pcorr.*" { solver PCG; preconditioner DIC; tolerance 1e-8; relTol 0; }
  p_rgh { %s }
@@ -136,15 +142,20 @@ snGradSchemes { default corrected; }
 }
 PIMPLE { momentumPredictor no; nOuterCorrectors 1; nCorrectors 2; nNonOrthogonalCorrectors 0;
   pRefCell 0; pRefValue 0; }
-""" % self.pressure_solver)
+""" % (self.alpha_controls, self.pressure_solver))
         px, py, pz = self.decomposition
         foam_file(r / "system/decomposeParDict",
                   f"numberOfSubdomains {px*py*pz};\nmethod simple;\ncoeffs {{ n ({px} {py} {pz}); }}\n")
         foam_file(r / "constant/transportProperties", "phases (water air);\n%s\nsigma %r;\n"
                   % (self.transport, self.sigma))
+        box = None
         if self.water_level is not None:
+            box = "(-1e3 -1e3 -1e3) (1e3 1e3 %r)" % self.water_level
+        if self.water_box is not None:
+            box = "(%r %r %r) (%r %r %r)" % (*self.water_box[0], *self.water_box[1])
+        if box is not None:
             foam_file(r / "system/setFieldsDict", f"""defaultFieldValues (volScalarFieldValue alpha.water 0);
-regions (boxToCell {{ box (-1e3 -1e3 -1e3) (1e3 1e3 {self.water_level!r}); fieldValues (volScalarFieldValue alpha.water 1); }});
+regions (boxToCell {{ box {box}; fieldValues (volScalarFieldValue alpha.water 1); }});
 """)
         foam_file(r / "constant/turbulenceProperties", "simulationType laminar;\n")
         foam_file(r / "constant/g", "dimensions [0 1 -2 0 0 0 0];\nvalue (%r %r %r);\n" % self.g,

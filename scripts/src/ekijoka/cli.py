@@ -3,12 +3,12 @@ import argparse
 import sys
 
 from ._errors import EkijokaError
-from .commands import (bench_advection, bench_dambreak, bench_drag, bench_settling, bench_vof, clone, heights,
+from .commands import (bench_advection, bench_dambreak, bench_drag, bench_settling, bench_vof, clone, hard_cases, heights,
                        plot, repose, snapshots, surge_front)
 
 COMMANDS = {"bench-drag": bench_drag, "bench-settling": bench_settling, "clone": clone, "heights": heights, "plot": plot, "snapshots": snapshots, "repose": repose,
             "bench-advection": bench_advection, "bench-vof": bench_vof, "bench-dambreak": bench_dambreak,
-            "surge-front": surge_front}
+            "surge-front": surge_front, "hard-cases": hard_cases}
 
 
 def main(argv=None):

@@ -1,0 +1,138 @@
+"""The stability suite (issue 6, item 1): the hard moments where coupled solvers blow up,
+coarse (2D, d/h = 4, real water and air), each checked for boundedness in numbers.
+The cases are ekijoka._hardcases (also run by `ekijoka hard-cases OUTDIR`).
+
+Bounds shared by every case, and why:
+- no NaN: the solver runs to its end (OpenFOAM traps floating-point exceptions) and
+  every written field and particle value is finite;
+- 0 <= alpha <= 1 within ALPHA_TOL: MULES bounds the volume fraction only as far as its
+  iterative limiter converges; a thousandth of a cell is far beyond that and far below
+  anything that shows;
+- kinetic energy of fluid and particles <= the energy put in (the initial kinetic
+  energy plus the potential energy released since: gravity is the only external force),
+  within ENERGY_TOL of the largest energy put in: interFoam's momentum transport is not
+  energy-conserving at the interface (fast air beside falling water); a blow-up exceeds
+  the bound by orders of magnitude;
+- continuity: the volume made or lost per step by the pressure solution ('sum local' in
+  the log, a fraction of a cell volume) below CONTINUITY_TOL, a thousand times the
+  solvers' tolerance;
+- water volume constant within WATER_TOL: MULES is conservative in a closed tank (to
+  round-off explicitly; semi-implicitly to the predictor's solver tolerance, 1e-8 per
+  step over about 600 steps);
+- no two particles, and no particle and wall, overlap by more than 5 % of the diameter
+  (the issue's bound), checked every 10 DEM steps in a LIGGGHTS dump."""
+import numpy as np
+import pytest
+
+from ekijoka._hardcases import CASES, D, SIGMA, case_notes
+
+pytestmark = pytest.mark.stability
+
+ALPHA_TOL = 1e-3
+ENERGY_TOL = 0.1
+CONTINUITY_TOL = 1e-6
+WATER_TOL = 1e-5
+OVERLAP = 0.05
+
+
+def run_case(name, tmp_path, env):
+    hc = CASES[name](tmp_path / name)
+    hc.run(env)
+    m = hc.measure()
+    print(name, m, case_notes(name, hc))
+    return hc, m
+
+
+def assert_bounded(m, energy=True):
+    assert m.finished and m.finite, m
+    assert -ALPHA_TOL <= m.alpha_min and m.alpha_max <= 1 + ALPHA_TOL, (m.alpha_min, m.alpha_max)
+    if energy:
+        assert m.kinetic_excess <= ENERGY_TOL, m.kinetic_excess
+    assert m.continuity_local < CONTINUITY_TOL, m.continuity_local
+    assert m.water_volume_drift < WATER_TOL, m.water_volume_drift
+    assert m.pair_overlap < OVERLAP and m.wall_overlap < OVERLAP, (m.pair_overlap, m.wall_overlap)
+
+
+def test_dam_break_at_courant_0_9(tmp_path, foam_env):
+    """Real water and air, no particles, maximum Courant number 0.9 (measured: the
+    kinetic energy exceeds the potential energy released by 3 % at the run-up)."""
+    _, m = run_case("damBreak", tmp_path, foam_env)
+    assert_bounded(m)
+    assert m.kinetic_peak > 0.3          # it did collapse (a third of the energy moving)
+
+
+def test_light_particle_hits_the_surface_at_2_m_s(tmp_path, foam_env):
+    hc, m = run_case("impactLight", tmp_path, foam_env)
+    assert_bounded(m)
+    # it went under (the hard moment happened) and came back up towards the surface
+    notes = case_notes("impactLight", hc)
+    assert notes["deepest below level [d]"] > 0.5 and notes["end height above level [d]"] > -0.5
+
+
+def test_heavy_particle_hits_the_surface_at_5_m_s(tmp_path, foam_env):
+    hc, m = run_case("impactHeavy", tmp_path, foam_env)
+    assert_bounded(m)
+    y = hc.particles().trajectory(1)["y"]
+    assert abs(y[-1] - D / 2) < 0.05 * D       # through the water onto the floor
+
+
+def test_head_on_collision_in_water(tmp_path, foam_env):
+    hc, m = run_case("headOn", tmp_path, foam_env)
+    assert_bounded(m)
+    assert case_notes("headOn", hc)["closest centres [d]"] < 1.05   # they did meet
+
+
+def test_wall_impact_in_water(tmp_path, foam_env):
+    hc, m = run_case("wallHit", tmp_path, foam_env)
+    assert_bounded(m)
+    assert case_notes("wallHit", hc)["closest to wall [d]"] < 0.05
+
+
+def test_neutral_particle_in_shear_flow(tmp_path, foam_env):
+    _, m = run_case("shear", tmp_path, foam_env)
+    assert_bounded(m)
+
+
+@pytest.mark.xfail(strict=True, reason="rotational instability of the explicit torque "
+                   "coupling at d/h = 4: the spin oscillates between 0.6 and 2.8 times "
+                   "rate/2 (README, Hard cases)")
+def test_neutral_particle_spins_no_faster_than_the_fluid(tmp_path, foam_env):
+    """A free cylinder in simple shear turns at rate/2 in creeping flow and slower at
+    finite Reynolds number; 10 % is allowed for the coarse mesh."""
+    hc, _ = run_case("shear", tmp_path, foam_env)
+    wz = hc.particles().trajectory(1)["wz"]
+    assert np.abs(wz).max() <= 1.1 * hc.info["rate"] / 2, np.abs(wz).max()
+
+
+@pytest.mark.xfail(run=False, reason="blows up at t = 0.097 s: particle spins grow first "
+                   "(README, Hard cases); run it with `ekijoka hard-cases OUT --cases bed` (3 min)")
+def test_300_grains_settle_into_a_bed_and_rest(tmp_path, foam_env):
+    hc, m = run_case("bed", tmp_path, foam_env)
+    assert_bounded(m)
+    notes = case_notes("bed", hc)
+    # at rest: every grain slower than 5 % of the settling speed at its peak
+    assert notes["max speed at end [m/s]"] < 0.05 * notes["peak mean speed [m/s]"]
+
+
+def test_particle_crossing_a_processor_boundary(tmp_path, foam_env):
+    hc, m = run_case("processorCrossing", tmp_path, foam_env)
+    assert hc.nprocs == 2
+    assert_bounded(m)
+    assert case_notes("processorCrossing", hc)["past the boundary at end [d]"] > 0
+
+
+def test_particle_floating_against_a_wall(tmp_path, foam_env):
+    """At rest where it floats: nothing releases potential energy, so the energy bound
+    is the surface energy of the free surface (sigma x its length x the thickness), the
+    only other store; the VoF potential energy is not resolved that finely."""
+    hc, m = run_case("floatAtWall", tmp_path, foam_env)
+    assert_bounded(m, energy=False)
+    c = hc.case
+    surface_energy = SIGMA * c.hi[0] * c.hi[2]
+    from ekijoka._boundedness import Grid, energies
+    e = energies(hc.root, Grid.of(c), c.g, 1000.0, 1.2, c.hi[2])
+    assert e.kinetic.max() < surface_energy, (e.kinetic.max(), surface_energy)
+    notes = case_notes("floatAtWall", hc)
+    # it stays afloat at its Archimedes height (half immersed), within 0.1 d
+    assert abs(notes["mean height above level [d]"]) < 0.1
+    assert notes["max drift up/down [d]"] < 0.1
