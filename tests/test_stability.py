@@ -73,7 +73,7 @@ def test_heavy_particle_hits_the_surface_at_5_m_s(tmp_path, foam_env):
     hc, m = run_case("impactHeavy", tmp_path, foam_env)
     assert_bounded(m)
     y = hc.particles().trajectory(1)["y"]
-    assert abs(y[-1] - D / 2) < 0.05 * D       # through the water onto the floor
+    assert abs(y.min() - D / 2) < 0.05 * D      # through the water down to the floor
 
 
 def test_head_on_collision_in_water(tmp_path, foam_env):
