@@ -24,7 +24,8 @@ Bounds shared by every case, and why:
 import numpy as np
 import pytest
 
-from ekijoka._hardcases import CASES, D, SIGMA, case_notes
+from ekijoka._boundedness import Grid, energies
+from ekijoka._hardcases import CASES, D, RHO_A, RHO_W, SIGMA, case_notes
 
 pytestmark = pytest.mark.stability
 
@@ -88,18 +89,23 @@ def test_wall_impact_in_water(tmp_path, foam_env):
     assert case_notes("wallHit", hc)["closest to wall [d]"] < 0.05
 
 
-def test_neutral_particle_in_shear_flow(tmp_path, foam_env):
-    _, m = run_case("shear", tmp_path, foam_env)
+@pytest.fixture(scope="module")
+def sheared(tmp_path_factory, foam_env):
+    return run_case("shear", tmp_path_factory.mktemp("shear"), foam_env)
+
+
+def test_neutral_particle_in_shear_flow(sheared):
+    _, m = sheared
     assert_bounded(m)
 
 
 @pytest.mark.xfail(strict=True, reason="rotational instability of the explicit torque "
                    "coupling at d/h = 4: the spin oscillates between 0.6 and 2.8 times "
                    "rate/2 (README, Hard cases)")
-def test_neutral_particle_spins_no_faster_than_the_fluid(tmp_path, foam_env):
+def test_neutral_particle_spins_no_faster_than_the_fluid(sheared):
     """A free cylinder in simple shear turns at rate/2 in creeping flow and slower at
     finite Reynolds number; 10 % is allowed for the coarse mesh."""
-    hc, _ = run_case("shear", tmp_path, foam_env)
+    hc, _ = sheared
     wz = hc.particles().trajectory(1)["wz"]
     assert np.abs(wz).max() <= 1.1 * hc.info["rate"] / 2, np.abs(wz).max()
 
@@ -129,8 +135,7 @@ def test_particle_floating_against_a_wall(tmp_path, foam_env):
     assert_bounded(m, energy=False)
     c = hc.case
     surface_energy = SIGMA * c.hi[0] * c.hi[2]
-    from ekijoka._boundedness import Grid, energies
-    e = energies(hc.root, Grid.of(c), c.g, 1000.0, 1.2, c.hi[2])
+    e = energies(hc.root, Grid.of(c), c.g, RHO_W, RHO_A, c.hi[2])
     assert e.kinetic.max() < surface_energy, (e.kinetic.max(), surface_energy)
     notes = case_notes("floatAtWall", hc)
     # it stays afloat at its Archimedes height (half immersed), within 0.1 d
