@@ -1,5 +1,7 @@
 """ekijoka snapshots CASE_DIR: water (alpha.water = 0.5 contour filled) and particles
-at a few write times of a 2D (x-y) run, one PNG panel each."""
+at a few write times, one PNG panel each, in the x-y plane: the whole mesh of a 2D run
+(one cell thick), or the layer of cells through z = --slice of a 3D run, where each
+particle is drawn as its cut (a circle of radius sqrt(R^2 - dz^2)) and its outline."""
 from pathlib import Path
 
 import numpy as np
@@ -10,9 +12,37 @@ from .._particles import read_particles
 
 
 def add_parser(sub):
-    p = sub.add_parser("snapshots", help="water and particles at write times of a 2D run")
+    p = sub.add_parser("snapshots", help="water and particles at write times (2D, or a slice of 3D)")
     p.add_argument("case_dir")
     p.add_argument("--panels", type=int, default=6, help="number of times shown (default 6)")
+    p.add_argument("--slice", type=float, metavar="Z",
+                   help="3D runs: the plane z = Z shown (default: the mesh's mid-depth)")
+    p.add_argument("--out", help="the PNG (default CASE_DIR/plots/snapshots.png)")
+
+
+def slice_cells(centres, z=None):
+    """Indices of the cells in the x-y layer nearest the plane z (all cells of a 2D mesh),
+    and the plane's z (None for 2D)."""
+    layers = np.unique(centres[:, 2].round(9))
+    if len(layers) == 1:
+        return np.arange(len(centres)), None
+    if z is None:
+        z = 0.5 * (layers[0] + layers[-1])
+    if not layers[0] - (layers[1] - layers[0]) <= z <= layers[-1] + (layers[1] - layers[0]):
+        raise EkijokaError(f"--slice {z}: outside the mesh (cell centres from z = {layers[0]:g} to {layers[-1]:g})")
+    nearest = layers[np.argmin(np.abs(layers - z))]
+    return np.nonzero(np.abs(centres[:, 2] - nearest) < 1e-9)[0], z
+
+
+def particle_cuts(p, z):
+    """(x, y, drawn radius, is_cut) of each particle: in 2D the particle itself; in 3D its
+    cut by the plane z, or (not cut) its full radius for an outline."""
+    r = p["radius"]
+    if z is None:
+        return p["x"], p["y"], r, np.ones(len(r), bool)
+    dz = p["z"] - z
+    cut = np.abs(dz) < r
+    return p["x"], p["y"], np.where(cut, np.sqrt(np.clip(r ** 2 - dz ** 2, 0, None)), r), cut
 
 
 def run(args):
@@ -25,6 +55,7 @@ def run(args):
 
     case = Path(args.case_dir)
     centres = read_internal_field(case / "0" / "C")
+    cells, z = slice_cells(centres, args.slice)
     times = [(t, p) for t, p in time_dirs(case) if (p / "alpha.water").is_file()]
     if not times:
         raise EkijokaError(f"{case}: no time directory with alpha.water (run the case first)")
@@ -34,23 +65,28 @@ def run(args):
 
     cols = min(3, len(pick))
     rows = -(-len(pick) // cols)
+    xy = centres[cells]
     fig, axes = plt.subplots(rows, cols, figsize=(4 * cols, 4 * rows), squeeze=False)
     for ax, i in zip(axes.flat, pick):
         t, path = times[i]
-        alpha = read_internal_field(path / "alpha.water", len(centres))
-        ax.tricontourf(centres[:, 0], centres[:, 1], alpha, levels=[0.5, 1.01], colors=["#3b7dd8"])
+        alpha = read_internal_field(path / "alpha.water", len(centres))[cells]
+        ax.tricontourf(xy[:, 0], xy[:, 1], alpha, levels=[0.5, 1.01], colors=["#3b7dd8"])
         if history is not None and len(history.ids):
-            p = history.at(t)
+            x, y, r, cut = particle_cuts(history.at(t), z)
             ax.add_collection(PatchCollection(
-                [Circle((x, y), r) for x, y, r in zip(p["x"], p["y"], p["radius"])],
+                [Circle(c, ri) for c, ri in zip(zip(x[cut], y[cut]), r[cut])],
                 facecolor="#b5651d", edgecolor="k", linewidth=0.3))
-        ax.set(title=f"t = {t:g} s", aspect="equal",
-               xlim=(centres[:, 0].min(), centres[:, 0].max()), ylim=(centres[:, 1].min(), centres[:, 1].max()))
+            ax.add_collection(PatchCollection(
+                [Circle(c, ri) for c, ri in zip(zip(x[~cut], y[~cut]), r[~cut])],
+                facecolor="none", edgecolor="#b5651d", linewidth=0.6, linestyle="--"))
+        where = "" if z is None else f", slice z = {z:g} m"
+        ax.set(title=f"t = {t:g} s{where}", aspect="equal",
+               xlim=(xy[:, 0].min(), xy[:, 0].max()), ylim=(xy[:, 1].min(), xy[:, 1].max()))
     for ax in axes.flat[len(pick):]:
         ax.axis("off")
     fig.tight_layout()
-    (case / "plots").mkdir(exist_ok=True)
-    out = case / "plots" / "snapshots.png"
+    out = Path(args.out) if args.out else case / "plots" / "snapshots.png"
+    out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=110)
     plt.close(fig)
     print(f"ekijoka: wrote {out}")
