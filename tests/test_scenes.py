@@ -123,3 +123,84 @@ def test_light_particles_end_floating_at_the_water_level(dropped):
     # bobbing, so each write time is allowed 0.3 d (measured at most 0.12 d)
     assert np.abs(rise.mean(axis=0)).max() < 0.1, rise.mean(axis=0)
     assert np.abs(rise).max() < 0.3, rise
+
+
+# --- The same scene in 3D (issue 5, item 4): one sphere of each specific gravity in a
+# closed tank at d/h = 4, the coarsest resolution the immersed boundary is validated at.
+W3, H3, T3 = 0.08, 0.10, 0.04   # tank [m], y up; 2 d deep
+N3 = (16, 20, 8)                # h = 5 mm: d/h = 4
+LEVEL3 = 0.05
+H3_CELL = W3 / N3[0]
+PARTICLES3 = {1: (0.020, 0.080, 2.0), 2: (0.057, 0.075, 0.5)}   # id: (x, y, SG), z mid-depth
+END3 = 1.5
+
+
+def drop_case_3d(root):
+    walls = "".join(f"fix {name} all wall/gran model hooke/stiffness tangential history "
+                    f"primitive type 1 {plane} absolute_damping on\n"
+                    for name, plane in (("floor", "yplane 0.0"), ("top", f"yplane {H3}"),
+                                        ("left", "xplane 0.0"), ("right", f"xplane {W3}"),
+                                        ("front", "zplane 0.0"), ("back", f"zplane {T3}")))
+    atoms = "".join(f"create_atoms 1 single {x} {y} {T3 / 2} units box\n"
+                    f"set atom {i} diameter {D} density {1000 * sg}\n"
+                    for i, (x, y, sg) in PARTICLES3.items())
+    deck = deck_header((0, 0, 0), (W3, H3, T3), dt=1e-5, gravity=(0, -1, 0)) \
+        + walls + atoms + DECK_FOOTER \
+        + f"dump positions all custom {DUMP_EVERY} DEM/positions.dump id x y z\n"
+    props = 'deck "DEM/in.liggghts";\nimmersedBoundary { virtualMass 1.5; referenceDensity 1000; }\n'
+    case = BoxCase(root, hi=(W3, H3, T3), cells=N3, g=(0.0, -9.81, 0.0), water_level=LEVEL3,
+                   sigma=0.0, deck=deck, dem_properties=props, end_time=END3,
+                   write_interval=0.02, delta_t=1e-3).write()
+    (case.root / "system/setFieldsDict").write_text(
+        (case.root / "system/setFieldsDict").read_text().replace(
+            f"(1e3 1e3 {LEVEL3!r})", f"(1e3 {LEVEL3!r} 1e3)"))
+    return case
+
+
+@pytest.fixture(scope="module")
+def dropped_3d(tmp_path_factory, foam_env):
+    case = drop_case_3d(tmp_path_factory.mktemp("scene3d") / "drop")
+    run_solver(case.root, foam_env)
+    return case, ekijoka.read_particles(case.root / "postProcessing/particles.csv")
+
+
+def test_3d_spheres_stay_in_the_tank_and_apart(dropped_3d):
+    case, history = dropped_3d
+    assert history.times[-1] == pytest.approx(END3)
+    frames = read_dump(case.root / "DEM/positions.dump")
+    assert max(frames) == round(END3 / 1e-5)
+    for step, rows in frames.items():
+        assert sorted(rows[:, 0].astype(int)) == sorted(PARTICLES3), step
+        for k, size in ((1, W3), (2, H3), (3, T3)):
+            assert (rows[:, k] > R - 0.05 * D).all() and (rows[:, k] < size - R + 0.05 * D).all(), (step, rows)
+        gap = np.linalg.norm(rows[0, 1:4] - rows[1, 1:4])
+        assert gap > D * (1 - 0.05), (step, gap)
+
+
+def test_3d_heavy_sphere_ends_on_the_bottom_light_one_floats(dropped_3d):
+    case, history = dropped_3d
+    heavy = history.trajectory(1)
+    late = heavy["time"] > END3 - 0.2
+    assert np.abs(heavy["y"][late] - R).max() < 0.05 * D, heavy["y"][late]
+    # the floater against the water level beside it: the mean height of the columns of
+    # cells clear of both spheres (waves and all)
+    n_cells = N3[0] * N3[1] * N3[2]
+    # blockMesh numbers cells x fastest, then y, then z
+    xc = (np.arange(N3[0]) + 0.5) * H3_CELL
+    zc = (np.arange(N3[2]) + 0.5) * H3_CELL
+    rise = []
+    for t, path in time_dirs(case.root):
+        if t < END3 - WINDOW - 1e-9:
+            continue
+        p = history.at(t)
+        alpha = read_internal_field(path / "alpha.water", n_cells).reshape(N3[2], N3[1], N3[0])
+        columns = alpha.sum(axis=1) * H3_CELL                     # (z, x) water heights
+        clear = np.ones(columns.shape, bool)
+        for x, z in zip(p["x"], p["z"]):
+            clear &= np.hypot(xc[None, :] - x, zc[:, None] - z) > R + H3_CELL
+        rise.append((p["y"][1] - columns[clear].mean()) / D)
+    rise = np.array(rise)
+    # half immersed: the centre at the surface; on average within 0.1 d over the last
+    # 0.5 s, each write time within 0.3 d (as in 2D; sunk would be -2 d, on top +0.5 d)
+    assert abs(rise.mean()) < 0.1, rise.mean()
+    assert np.abs(rise).max() < 0.3, rise
