@@ -132,7 +132,7 @@ N3 = (16, 20, 8)                # h = 5 mm: d/h = 4
 LEVEL3 = 0.05
 H3_CELL = W3 / N3[0]
 PARTICLES3 = {1: (0.020, 0.080, 2.0), 2: (0.057, 0.075, 0.5)}   # id: (x, y, SG), z mid-depth
-END3 = 1.5
+END3 = 1.2
 
 
 def drop_case_3d(root):
