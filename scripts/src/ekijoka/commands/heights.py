@@ -1,6 +1,9 @@
 """ekijoka heights CASE_DIR [CASE_DIR ...]: each particle's centre height (along -g)
 against time, one panel per run, with the particle radius and an optional water level
-marked → plots/heights.png of the first run (or --out)."""
+marked → plots/heights.png of the first run (or --out). With --level it also prints a
+table per particle: when its bottom reaches the still level, its lowest centre after
+that, its mean centre height over the last --window seconds, its fastest descent and
+when (if) it comes to rest on the floor (centre within 5 % of d of y = R)."""
 import re
 from pathlib import Path
 
@@ -15,6 +18,7 @@ def add_parser(sub):
     p.add_argument("case_dirs", nargs="+", metavar="CASE_DIR")
     p.add_argument("--level", type=float, help="still water level [m], drawn as a line")
     p.add_argument("--out", help="the PNG (default CASE_DIR/plots/heights.png of the first run)")
+    p.add_argument("--window", type=float, default=0.3, help="end window of the mean height [s] (default 0.3)")
 
 
 def vertical_axis(case: Path) -> int:
@@ -43,6 +47,23 @@ def heights(case) -> dict:
     return out
 
 
+def summary(runs, level, window):
+    """Markdown rows: particle, entry time, lowest centre, mean over the end window,
+    fastest descent, time on the floor."""
+    rows = ["| particle | bottom at the level [s] | lowest centre after [m] | mean centre, last "
+            f"{window:g} s [m] | fastest descent [m/s] | on the floor from [s] |", "|---|---|---|---|---|---|"]
+    for pid, (t, y, r) in runs.items():
+        wet = np.nonzero(y - r <= level)[0]
+        entry = t[wet[0]] if len(wet) else np.nan
+        lowest = y[wet[0]:].min() if len(wet) else np.nan
+        speed = -np.diff(y) / np.diff(t)
+        floor = np.nonzero(np.abs(y - r) < 0.1 * r)[0]
+        rest = t[floor[0]] if len(floor) else np.nan
+        rows.append(f"| {pid} | {entry:.3g} | {lowest:.4f} | {y[t >= t[-1] - window].mean():.4f} | "
+                    f"{speed.max():.3f} | {rest:.3g} |")
+    return "\n".join(rows)
+
+
 def run(args):
     import matplotlib
 
@@ -53,6 +74,8 @@ def run(args):
     fig, axes = plt.subplots(1, len(cases), figsize=(5.5 * len(cases), 4), squeeze=False, sharey=True)
     for ax, case in zip(axes.flat, cases):
         runs = heights(case)
+        if args.level is not None:
+            print(f"{case}:\n{summary(runs, args.level, args.window)}")
         for pid, (t, y, r) in runs.items():
             ax.plot(t, y, lw=1, label=f"particle {pid}")
         if runs:
