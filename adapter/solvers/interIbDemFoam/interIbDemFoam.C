@@ -111,6 +111,7 @@ int main(int argc, char *argv[])
             Info<< "ekijoka: IB slip " << ib.slip() << " m/s" << endl;
         }
 
+        coupling.checkStep();   // a broken step stops here, unwritten
         runTime.write();
         coupling.write(runTime);
 

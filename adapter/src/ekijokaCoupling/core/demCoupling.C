@@ -23,7 +23,8 @@ Foam::ekijoka::demCoupling::demCoupling
     ib_(nullptr),
     addedDensity_(0),
     couplingTime_(0),
-    progress_(mesh.time().value())
+    progress_(mesh.time().value()),
+    cellSize_(0)
 {
     IOobject io
     (
@@ -47,7 +48,10 @@ void Foam::ekijoka::demCoupling::read(const dictionary& dict)
     checkKeys
     (
         dict,
-        {"deck", "couplingInterval", "exchange", "prescribedLoad", "immersedBoundary"},
+        {
+            "deck", "couplingInterval", "exchange", "prescribedLoad",
+            "immersedBoundary", "guards"
+        },
         dictFile_
     );
 
@@ -108,7 +112,21 @@ void Foam::ekijoka::demCoupling::read(const dictionary& dict)
         ibDict_->add("immersedBoundary", dictionary());
     }
 
-    dem_.reset(new liggghtsDriver(deck, caseDir/"log.liggghts"));
+    if (dict.found("guards"))
+    {
+        if (!dict.isDict("guards"))
+        {
+            inputError
+            (
+                dictFile_, "guards", "must be a dictionary",
+                "write guards { maxVelocity 20; }"
+            );
+        }
+        guardsDict_.reset(new dictionary(dict.subDict("guards")));
+    }
+
+    restartFile_ = findRestart();
+    dem_.reset(new liggghtsDriver(deck, caseDir/"log.liggghts", restartFile_));
     if (!dem_->hasAtomMap())
     {
         inputError
@@ -126,6 +144,17 @@ void Foam::ekijoka::demCoupling::read(const dictionary& dict)
             "'fix cfd2 all couple/cfd/force transfer_density yes'"
         );
     }
+    if (restartFile_.size() && dem_->step() == 0)
+    {
+        inputError
+        (
+            deckName, "read_restart",
+            "restarting from " + restartFile_ + ", but the deck created its "
+            "particles afresh (the DEM step is 0)",
+            "make the deck read_restart ${restartFile} when ${restart} is 1 "
+            "and skip its create_box/create_atoms then (README: Restart)"
+        );
+    }
     dem_->run(0);
     demTimeStep_ = dem_->timeStep();
     scene_.checkDeckGravity(dem_(), deckName_);
@@ -135,7 +164,15 @@ void Foam::ekijoka::demCoupling::read(const dictionary& dict)
         stepTimes::scope t(times_, stepTimes::exchange);
         receive();
     }
+    if (restartFile_.size())
+    {
+        restoreState();
+    }
     locate(true);
+    if (restartFile_.empty())
+    {
+        checkInitialParticles();
+    }
 
     writer_.reset(new particleWriter(caseDir, mesh_.time().timeIndex() > 0));
     printActiveParts();
@@ -156,28 +193,41 @@ void Foam::ekijoka::demCoupling::locate(const bool atStart)
     Pstream::listCombineScatter(owner);
 
     owned_.setSize(owner.size());
+    DynamicList<label> outside;
     forAll(owner, i)
     {
         owned_[i] = (owner[i] == me);
-        if (owner[i] == nobody)
+        if (owner[i] == nobody && !atStart)
+        {
+            outside.append(i);
+        }
+        else if (owner[i] == nobody)
         {
             const boundBox bb(mesh_.points(), true);
             const string where =
                 "particle " + Foam::name(cloud_.id[i]) + " at "
               + Foam::name(cloud_.position[i]) + " is outside the mesh "
               + Foam::name(bb.min()) + " - " + Foam::name(bb.max());
-            if (atStart)
-            {
-                inputError
-                (
-                    deckName_, "create_atoms", where,
-                    "place every particle inside the fluid mesh (or enlarge the mesh)"
-                );
-            }
             inputError
             (
-                deckName_, "", where + " at t = " + Foam::name(mesh_.time().value()),
-                "keep particles inside the mesh (walls in the deck at the mesh boundary)"
+                deckName_, "create_atoms", where,
+                "place every particle inside the fluid mesh (or enlarge the mesh)"
+            );
+        }
+    }
+    if (!atStart)
+    {
+        const string why = checkParticles(outside);
+        if (!why.empty())
+        {
+            fail
+            (
+                why,
+                outside.size()
+              ? "keep the particles in the mesh: walls in the deck at the mesh "
+                "boundary (fix wall/gran), or a larger mesh"
+              : "reduce deltaT (or maxCo with adjustTimeStep) and restart from the "
+                "last good state; light particles need virtualMass (IB)"
             );
         }
     }
@@ -208,8 +258,43 @@ void Foam::ekijoka::demCoupling::receive()
 void Foam::ekijoka::demCoupling::attach(immersedBoundary& ib)
 {
     ib_ = &ib;
-    if (!active_ || ib.virtualMassDensity() <= 0) return;
-    addedDensity_ = ib.virtualMassDensity();
+    if (!active_) return;
+    cellSize_ = ib.active() ? ib.cellSize() : 0;
+    checkStability(mesh_.time());
+    guards_.reset
+    (
+        new runGuards
+        (
+            mesh_, guardsDict_.valid() ? &guardsDict_() : nullptr,
+            dictFile_, g_, maxParticleSpeed()
+        )
+    );
+    if (restartState_.valid())
+    {
+        ib.readState(restartState_());
+    }
+    if (ib.virtualMassDensity() > 0)
+    {
+        attachVirtualMass(ib.virtualMassDensity());
+    }
+    restartState_.clear();
+    guards_->keep();
+    lastGood_ = state();
+    lastGoodCloud_ = cloud_;
+}
+
+
+void Foam::ekijoka::demCoupling::attachVirtualMass(const scalar addedDensity)
+{
+    addedDensity_ = addedDensity;
+    if (restartFile_.size())
+    {
+        // the restart holds the densities LIGGGHTS integrated (with C_V rho)
+        cloud_.density -= addedDensity_;
+        Info<< "ekijoka: virtual mass: restarted with the particle density + "
+            << addedDensity_ << " kg/m^3 in LIGGGHTS" << endl;
+        return;
+    }
     // rho' = rho + C_V rho_ref for every particle (one set command each:
     // atom-style variables cannot read the radius between runs)
     forAll(cloud_.id, i)
@@ -220,8 +305,11 @@ void Foam::ekijoka::demCoupling::attach(immersedBoundary& ib)
             << cloud_.density[i] + addedDensity_;
         dem_->command(cmd.str());
     }
-    acceleration_ = vectorField(cloud_.size(), Zero);
-    angularAcceleration_ = vectorField(cloud_.size(), Zero);
+    if (acceleration_.size() != cloud_.size())
+    {
+        acceleration_ = vectorField(cloud_.size(), Zero);
+        angularAcceleration_ = vectorField(cloud_.size(), Zero);
+    }
     Info<< "ekijoka: virtual mass: LIGGGHTS integrates the particle density + "
         << addedDensity_ << " kg/m^3" << endl;
 }
@@ -284,11 +372,31 @@ void Foam::ekijoka::demCoupling::adjustDeltaT(Time& runTime) const
     // keep to maxDeltaT.
     const scalar maxDeltaT =
         runTime.controlDict().getOrDefault<scalar>("maxDeltaT", GREAT);
-    const scalar dt = min(runTime.deltaTValue(), maxDeltaT);
+    scalar dt = min(runTime.deltaTValue(), maxDeltaT);
+    // With adjustTimeStep the resolved particles join the Courant number:
+    // interFoam's CoNum sees the fluid they have dragged along, not yet the
+    // speed of a particle that has just been released or has just hit
+    // something (the IB finds their cells once per coupling interval)
+    string limit;
+    const bool adjust =
+        runTime.controlDict().getOrDefault<Switch>("adjustTimeStep", false);
+    const scalar vMax = maxParticleSpeed();
+    if (adjust && cellSize_ > 0 && vMax > 0)
+    {
+        const scalar maxCo =
+            runTime.controlDict().getOrDefault<scalar>("maxCo", 1);
+        const scalar dtP = maxCo*cellSize_/(vMax*couplingInterval_);
+        if (dtP < dt)
+        {
+            dt = dtP;
+            limit = "; limited by the particle Courant number: "
+                + Foam::name(vMax) + " m/s, maxCo " + Foam::name(maxCo);
+        }
+    }
     const scalar n = max(1.0, std::floor(dt/demTimeStep_*(1 + 1e-12)));
     runTime.setDeltaT(n*demTimeStep_, false);
     Info<< "ekijoka: deltaT = " << runTime.deltaTValue() << " ("
-        << label(n) << " DEM steps)" << endl;
+        << label(n) << " DEM steps" << limit.c_str() << ")" << endl;
 }
 
 
@@ -354,9 +462,32 @@ void Foam::ekijoka::demCoupling::totalLoads
 }
 
 
+void Foam::ekijoka::demCoupling::checkStep()
+{
+    if (!active_) return;
+    const string why = guards_->checkFluid();
+    if (!why.empty())
+    {
+        fail
+        (
+            why,
+            "reduce deltaT (or maxCo with adjustTimeStep) and restart from the "
+            "last good state; light particles need virtualMass (IB)"
+        );
+    }
+    guards_->keep();
+    lastGood_ = state();
+    lastGoodCloud_ = cloud_;
+}
+
+
 void Foam::ekijoka::demCoupling::write(const Time& runTime)
 {
     if (!active_ || !(runTime.writeTime() || runTime.timeIndex() == 0)) return;
+    if (runTime.writeTime())
+    {
+        writeState(state(), runTime.timeName(), false);
+    }
     vectorField force, torque;
     totalLoads(force, torque);
     if (Pstream::master())

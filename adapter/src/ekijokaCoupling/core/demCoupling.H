@@ -34,6 +34,22 @@ Usage
     | exchange         | particle exchange                 | word  | no       | allToAll |
     | prescribedLoad   | fixed loads instead of flow loads | dict  | no       | none     |
     | immersedBoundary | resolved particles in the flow    | dict  | no       | IB off   |
+    | guards           | in-run checks (runGuards.H)       | dict  | no       | defaults |
+
+    Before the run (checkStability, demCouplingChecks.C) the CFD and
+    particle Courant numbers, the DEM step against the contact of the
+    lightest particles, the coupling interval against the contact duration
+    and the particle size against the cell size are checked; an unstable
+    set-up is refused with the numbers and the fix. After every step the
+    particles and the fluid are checked (runGuards); a failure stops the run
+    and writes the last good state.
+
+    Restart (demCouplingState.C): at write times the fluid fields, a LIGGGHTS
+    restart (<time>/uniform/liggghts.restart, on the master) and the coupling
+    state (<time>/uniform/ekijokaCoupling, per rank: the lagged acceleration
+    of the virtual mass, the IB load not yet sent, the DEM forces that start
+    the next DEM run) are written together. Starting from such a time reads
+    them back; the deck sees restart 1 and restartFile (liggghtsDriver.H).
 
 SourceFiles
     demCoupling.C
@@ -53,6 +69,7 @@ SourceFiles
 #include "immersedBoundary.H"
 #include "sceneProperties.H"
 #include "runProgress.H"
+#include "runGuards.H"
 
 namespace Foam
 {
@@ -91,6 +108,14 @@ class demCoupling
         stepTimes times_;
         runProgress progress_;
 
+        fileName restartFile_;     //!< LIGGGHTS restart read (empty: fresh)
+        autoPtr<dictionary> restartState_;  //!< coupling state read
+        autoPtr<dictionary> guardsDict_;
+        autoPtr<runGuards> guards_;
+        dictionary lastGood_;      //!< coupling state of the last good step
+        particleCloud lastGoodCloud_;
+        scalar cellSize_;          //!< IB cell size (0: IB off)
+
 
     // Private member functions
 
@@ -105,8 +130,51 @@ class demCoupling
         //  and estimate their acceleration
         void receive();
 
+        //- Virtual mass: LIGGGHTS integrates rho + addedDensity
+        void attachVirtualMass(const scalar addedDensity);
+
         //- Loads summed over ranks, for output
         void totalLoads(vectorField& force, vectorField& torque) const;
+
+        // Checks (demCouplingChecks.C)
+
+            //- Bad input in the initial particles: overlaps, units
+            void checkInitialParticles() const;
+
+            //- Refuse an unstable set-up (numbers and fix), before the run
+            void checkStability(const Time& runTime) const;
+
+            //- Empty if the particles are fine, else what is wrong
+            string checkParticles(const labelList& outside) const;
+
+            //- Largest particle speed
+            scalar maxParticleSpeed() const;
+
+        // State (demCouplingState.C)
+
+            //- Directory of the LIGGGHTS restart of a time (the master's)
+            fileName restartDir(const word& timeName) const;
+
+            //- The LIGGGHTS restart to start from, or empty (fresh start)
+            fileName findRestart() const;
+
+            //- The coupling state carried between steps (collective)
+            dictionary state() const;
+
+            //- Restore it after the DEM is set up on a restart
+            void restoreState();
+
+            //- Write a state as the time timeName (collective); rewind: set
+            //  the DEM back to the state's particles first
+            void writeState
+            (
+                const dictionary& state,
+                const word& timeName,
+                const bool rewind
+            );
+
+            //- Stop the run: write the last good state, say why, exit 1
+            [[noreturn]] void fail(const string& why, const string& fix);
 
 public:
 
@@ -141,6 +209,10 @@ public:
 
         //- After ++runTime: couple if this is a coupling step
         void evolve(const Time& runTime);
+
+        //- After the step, before it is written: stop on a broken fluid
+        //  (writing the last good state), or keep this step as good
+        void checkStep();
 
         //- At write times: particle VTK and CSV
         void write(const Time& runTime);

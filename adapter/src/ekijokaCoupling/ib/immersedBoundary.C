@@ -31,7 +31,10 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
     (
         IOobject
         (
-            "fIb", mesh.time().timeName(), mesh, IOobject::NO_READ,
+            // read on a restart: the forcing of the last step starts the
+            // first pressure corrector of the next one
+            "fIb", mesh.time().timeName(), mesh,
+            active_ ? IOobject::READ_IF_PRESENT : IOobject::NO_READ,
             active_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
         ),
         mesh, dimensionedVector(dimForce/dimVolume, Zero)
@@ -542,4 +545,31 @@ void Foam::ekijoka::immersedBoundary::addLoads(particleCloud& cloud)
     impulse_ = Zero;
     angImpulse_ = Zero;
     impulseTime_ = 0;
+}
+
+
+void Foam::ekijoka::immersedBoundary::writeState(dictionary& dict) const
+{
+    if (!active_) return;
+    dictionary d;
+    d.add("ids", ids_);
+    d.add("impulse", impulse_);
+    d.add("angularImpulse", angImpulse_);
+    d.add("impulseTime", impulseTime_);
+    d.add("momentum", momentum0_);
+    d.add("angularMomentum", angMomentum0_);
+    dict.add("immersedBoundary", d);
+}
+
+
+void Foam::ekijoka::immersedBoundary::readState(const dictionary& dict)
+{
+    if (!active_ || !dict.isDict("immersedBoundary")) return;
+    const dictionary& d = dict.subDict("immersedBoundary");
+    ids_ = d.get<labelList>("ids");
+    impulse_ = d.get<vectorField>("impulse");
+    angImpulse_ = d.get<vectorField>("angularImpulse");
+    impulseTime_ = d.get<scalar>("impulseTime");
+    momentum0_ = d.get<vectorField>("momentum");
+    angMomentum0_ = d.get<vectorField>("angularMomentum");
 }

@@ -208,6 +208,17 @@ public:
         //- Add the mean load since the last call to the cloud's loads
         void addLoads(particleCloud& cloud);
 
+        //- Cell size h [m] (0 when the IB is off)
+        scalar cellSize() const { return h_; }
+
+        //- The state carried from one step to the next that is not in a
+        //  field: the load not yet sent and the inner momentum of the last
+        //  step (restart and last good state)
+        void writeState(dictionary& dict) const;
+
+        //- Restore it (before the first update, which then keeps it)
+        void readState(const dictionary& dict);
+
         //- Largest |u_target - u| in the forcing cells after the last
         //  pressure projection of the step (all ranks)
         scalar slip() const { return lastSlip_; }

@@ -4,13 +4,16 @@
 #include "modify.h"
 #include "atom.h"
 #include "fix_gravity.h"
+#include "update.h"
+#include "fix_property_global.h"
 #include <string>
 #include <vector>
 
 Foam::ekijoka::liggghtsDriver::liggghtsDriver
 (
     const fileName& deck,
-    const fileName& logFile
+    const fileName& logFile,
+    const fileName& restartFile
 )
 :
     lmp_(nullptr),
@@ -29,6 +32,13 @@ Foam::ekijoka::liggghtsDriver::liggghtsDriver
     MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
 
     std::vector<std::string> args{"liggghts", "-log", logFile};
+    // index variables: a deck's own "variable restart index 0" is then ignored
+    args.insert
+    (
+        args.end(),
+        {"-var", "restart", restartFile.empty() ? "0" : "1",
+         "-var", "restartFile", restartFile.empty() ? "none" : restartFile}
+    );
     std::vector<char*> argv;
     for (auto& a : args)
     {
@@ -127,4 +137,80 @@ void Foam::ekijoka::liggghtsDriver::run(const long n)
     const std::string opts = setUp_ ? " pre no post no" : "";
     command("run " + std::to_string(n) + opts);
     setUp_ = setUp_ || n > 0;
+}
+
+
+long Foam::ekijoka::liggghtsDriver::step() const
+{
+    return static_cast<LAMMPS_NS::LAMMPS*>(lmp_)->update->ntimestep;
+}
+
+
+bool Foam::ekijoka::liggghtsDriver::normalContact
+(
+    double& kn,
+    double& gamman,
+    bool& perMass
+) const
+{
+    auto* lmp = static_cast<LAMMPS_NS::LAMMPS*>(lmp_);
+    const int n = lmp->atom->ntypes;
+    // the same look-up the contact model makes (errflag false: absent is fine)
+    auto find = [&](const char* name)
+    {
+        return static_cast<LAMMPS_NS::FixPropertyGlobal*>
+        (
+            lmp->modify->find_fix_property
+            (
+                name, "property/global", "peratomtypepair", n, n, "ekijoka", false
+            )
+        );
+    };
+    auto* k = find("kn");
+    if (!k) return false;
+    auto* gAbs = find("gamman_abs");
+    auto* gRel = find("gamman");
+    // Both given: the model reads one of them; take no damping, which gives
+    // the shortest (conservative) contact duration
+    perMass = (gRel && !gAbs);
+    auto* g = (gAbs && gRel) ? nullptr : (gAbs ? gAbs : gRel);
+    kn = 0;
+    gamman = 0;
+    for (int i = 0; i < n; ++i)
+    {
+        for (int j = 0; j < n; ++j)
+        {
+            if (k->compute_array(i, j) > kn)
+            {
+                kn = k->compute_array(i, j);
+                gamman = g ? g->compute_array(i, j) : 0;
+            }
+        }
+    }
+    return true;
+}
+
+
+std::vector<double> Foam::ekijoka::liggghtsDriver::gather(const char* name) const
+{
+    std::vector<double> values(3*nParticles());
+    lammps_gather_atoms(lmp_, name, 1, 3, values.data());
+    return values;
+}
+
+
+void Foam::ekijoka::liggghtsDriver::scatter
+(
+    const char* name,
+    std::vector<double> values
+)
+{
+    lammps_scatter_atoms(lmp_, name, 1, 3, values.data());
+}
+
+
+void Foam::ekijoka::liggghtsDriver::setUp()
+{
+    command("run 0");
+    setUp_ = true;
 }

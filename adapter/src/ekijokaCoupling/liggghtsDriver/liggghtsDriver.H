@@ -11,6 +11,10 @@ Description
     In a serial OpenFOAM run MPI is not initialised by OpenFOAM; LIGGGHTS
     needs it, so the driver initialises (and finalises) it itself.
 
+    Restart: the deck is read with two index variables set first, restart
+    (0 or 1) and restartFile (the LIGGGHTS restart to read), so that a deck
+    can skip its creation commands and read_restart instead (README, "Restart").
+
 SourceFiles
     liggghtsDriver.C
 \*---------------------------------------------------------------------------*/
@@ -21,6 +25,7 @@ SourceFiles
 #include "fileName.H"
 #include "vector.H"
 #include <mpi.h>
+#include <vector>
 
 namespace Foam
 {
@@ -39,8 +44,14 @@ class liggghtsDriver
 
 public:
 
-    //- Open LIGGGHTS and read the deck (already checked to be readable)
-    liggghtsDriver(const fileName& deck, const fileName& logFile);
+    //- Open LIGGGHTS and read the deck (already checked to be readable);
+    //  a non-empty restartFile sets the deck's restart variables
+    liggghtsDriver
+    (
+        const fileName& deck,
+        const fileName& logFile,
+        const fileName& restartFile = fileName::null
+    );
 
     liggghtsDriver(const liggghtsDriver&) = delete;
     void operator=(const liggghtsDriver&) = delete;
@@ -70,6 +81,27 @@ public:
 
         //- Whether the deck has "atom_modify map array" (or hash)
         bool hasAtomMap() const;
+
+        //- The DEM step counter (update->ntimestep)
+        long step() const;
+
+        //- Normal contact stiffness and damping of the hooke/stiffness
+        //  model, queried from its fix property/global entries (the largest
+        //  over type pairs). False if the deck has no kn (another model).
+        //  perMass: the damping is gamman (times m_eff), not gamman_abs.
+        bool normalContact(double& kn, double& gamman, bool& perMass) const;
+
+        //- A per-atom array ("x", "v", "omega", "f", "torque"), 3 per atom,
+        //  of all atoms ordered by tag (collective)
+        std::vector<double> gather(const char* name) const;
+
+        //- Set a per-atom array of all atoms, ordered by tag (collective)
+        void scatter(const char* name, std::vector<double> values);
+
+        //- The set-up run ("run 0") after which runs continue with "pre no":
+        //  on a restart, so that the forces restored after it start the next
+        //  run as they would have in the unstopped run
+        void setUp();
 
         //- Run one LIGGGHTS command
         void command(const std::string& line);

@@ -1,0 +1,311 @@
+// demCoupling: checks of the set-up before the run and of the particles
+// after every coupling step (see demCoupling.H)
+
+#include "demCoupling.H"
+#include "dictionaryChecks.H"
+#include "surfaceFields.H"
+#include "fvc.H"
+#include "SortableList.H"
+#include "constants.H"
+#include <cmath>
+
+using Foam::constant::mathematical::pi;
+
+namespace
+{
+
+Foam::string num(const Foam::scalar x)
+{
+    return Foam::name(x);
+}
+
+} // End anonymous namespace
+
+
+Foam::scalar Foam::ekijoka::demCoupling::maxParticleSpeed() const
+{
+    scalar v = 0;
+    for (const vector& u : cloud_.velocity) v = max(v, mag(u));
+    return v;
+}
+
+
+void Foam::ekijoka::demCoupling::checkInitialParticles() const
+{
+    if (cloud_.size() == 0) return;
+    const boundBox bb(mesh_.points(), true);
+    // Units: the coupling works in SI (LIGGGHTS units si). A solid particle
+    // lighter than 10 kg/m^3 (air is 1.2) is a density given in g/cm^3; a
+    // particle wider than the mesh is a diameter given in mm.
+    const vector span = bb.span();
+    scalar width = GREAT;
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (mesh_.geometricD()[d] > 0) width = min(width, span[d]);
+    }
+    forAll(cloud_.id, i)
+    {
+        const string who = "particle " + Foam::name(cloud_.id[i]);
+        if (cloud_.density[i] < 10)
+        {
+            inputError
+            (
+                deckName_, "density", who + " has density " + num(cloud_.density[i])
+              + " kg/m^3, lighter than any solid (units si)",
+                "give densities in kg/m^3 (2500, not 2.5)"
+            );
+        }
+        if (2*cloud_.radius[i] > width)
+        {
+            inputError
+            (
+                deckName_, "diameter", who + " has diameter "
+              + num(2*cloud_.radius[i]) + " m, wider than the mesh ("
+              + num(width) + " m; units si)",
+                "give diameters in metres (0.01, not 10)"
+            );
+        }
+    }
+
+    // Overlaps: sweep along x over the particles sorted by x. Particles
+    // placed touching overlap by round-off (1e-16 d); an overlap of 1 % of
+    // d is a placement error, and its spring energy would fire the pair
+    // apart at delta sqrt(k/m_eff) in the first DEM steps.
+    SortableList<scalar> x(cloud_.size());
+    forAll(x, i) x[i] = cloud_.position[i].x();
+    x.sort();
+    const labelList& order = x.indices();
+    const scalar rMax = max(cloud_.radius);
+    forAll(order, a)
+    {
+        const label i = order[a];
+        for (label b = a + 1; b < order.size(); ++b)
+        {
+            const label j = order[b];
+            if (x[b] - x[a] > cloud_.radius[i] + rMax) break;
+            const scalar dist = mag(cloud_.position[j] - cloud_.position[i]);
+            const scalar overlap = cloud_.radius[i] + cloud_.radius[j] - dist;
+            const scalar dMin = 2*min(cloud_.radius[i], cloud_.radius[j]);
+            if (overlap > 0.01*dMin)
+            {
+                inputError
+                (
+                    deckName_, "create_atoms",
+                    "particles " + Foam::name(cloud_.id[i]) + " and "
+                  + Foam::name(cloud_.id[j]) + " overlap by "
+                  + num(overlap/dMin*100) + " % of the diameter at the start ("
+                  + Foam::name(cloud_.position[i]) + ", "
+                  + Foam::name(cloud_.position[j]) + ")",
+                    "place particles at least a diameter apart (centre to centre)"
+                );
+            }
+        }
+    }
+}
+
+
+void Foam::ekijoka::demCoupling::checkStability(const Time& runTime) const
+{
+    const dictionary& control = runTime.controlDict();
+    const bool adjust = control.getOrDefault<Switch>("adjustTimeStep", false);
+    const scalar dt = runTime.deltaTValue();
+    const scalar dtCoupling = couplingInterval_*dt;
+
+    // 1. Courant numbers of a fixed step (with adjustTimeStep interFoam and
+    // adjustDeltaT adapt the step to maxCo, fluid and particles). Limit 1:
+    // the explicit MULES advection of the volume fraction is bounded only
+    // for Co <= 1, and the IB, which finds the particles' cells once per
+    // coupling interval, must not see a particle jump over a cell (its
+    // momentum-exchange load differences the inner momentum of two
+    // positions, which would no longer overlap).
+    if (!adjust)
+    {
+        scalar Co = 0;
+        if (mesh_.foundObject<surfaceScalarField>("phi"))
+        {
+            const surfaceScalarField& phi =
+                mesh_.lookupObject<surfaceScalarField>("phi");
+            const scalarField sumPhi
+            (
+                fvc::surfaceSum(mag(phi))().primitiveField()
+            );
+            Co = 0.5*gMax(sumPhi/mesh_.V().field())*dt;
+        }
+        if (Co > 1)
+        {
+            inputError
+            (
+                "system/controlDict", "deltaT",
+                "the initial flow's Courant number is " + num(Co) + " at deltaT "
+              + num(dt) + " (limit 1: the volume-fraction advection is bounded "
+                "only below it)",
+                "set deltaT " + num(0.5*dt/Co) + " or adjustTimeStep yes"
+            );
+        }
+        const scalar vMax = maxParticleSpeed();
+        const scalar CoP = cellSize_ > 0 ? vMax*dtCoupling/cellSize_ : 0;
+        if (CoP > 1)
+        {
+            inputError
+            (
+                "system/controlDict", "deltaT",
+                "a particle at " + num(vMax) + " m/s crosses " + num(CoP)
+              + " cells (h = " + num(cellSize_) + " m) per coupling interval of "
+              + num(dtCoupling) + " s (limit 1 cell: the IB would see it jump)",
+                "set deltaT " + num(0.5*cellSize_/(vMax*couplingInterval_))
+              + " or smaller, or adjustTimeStep yes"
+            );
+        }
+    }
+
+    // 2. DEM step against the contact of the two lightest particles (hooke
+    // spring-dashpot, m_eff = m/2; a single particle meets only walls,
+    // m_eff = m). The contact oscillator's rate is omega0 = sqrt(k/m_eff)
+    // (underdamped, duration t_c = pi/sqrt(k/m_eff - (gamma/2m_eff)^2)) or
+    // its fast decay gamma/2m + sqrt((gamma/2m)^2 - k/m) (overdamped);
+    // velocity Verlet is unstable above 2/rate. We ask for 0.2 of that, as
+    // the angle-of-repose study does (about 8 steps per undamped contact).
+    scalar tContact = 0;
+    if (cloud_.size())
+    {
+        scalar mMin = GREAT;
+        forAll(cloud_.id, i) mMin = min(mMin, cloud_.mass(i));
+        const scalar mEff = cloud_.size() > 1 ? 0.5*mMin : mMin;
+        double kn = 0, gamman = 0;
+        bool perMass = false;
+        if (!dem_->normalContact(kn, gamman, perMass))
+        {
+            Info<< "ekijoka: DEM step against the contact duration: not checked "
+                << "(the deck sets no kn: only hooke/stiffness is checked)" << endl;
+        }
+        else
+        {
+            const scalar gamma = perMass ? gamman*mEff : gamman;
+            const scalar w0sq = kn/mEff;
+            const scalar decay = gamma/(2*mEff);
+            const scalar rate = sqr(decay) < w0sq
+                ? Foam::sqrt(w0sq) : decay + Foam::sqrt(sqr(decay) - w0sq);
+            if (sqr(decay) < w0sq)
+            {
+                tContact = pi/Foam::sqrt(w0sq - sqr(decay));
+            }
+            const scalar dtMax = 0.2*2/rate;
+            const string contact =
+                "kn " + num(kn) + " N/m, " + (perMass ? "gamman " : "gamman_abs ")
+              + num(gamman) + ", lightest m_eff " + num(mEff) + " kg: "
+              + (tContact > 0
+                    ? "contact duration " + num(tContact) + " s"
+                    : string("overdamped"));
+            if (demTimeStep_ > dtMax*(1 + 1e-9))
+            {
+                inputError
+                (
+                    deckName_, "timestep",
+                    "the DEM step " + num(demTimeStep_) + " s is above 0.2 of "
+                    "the critical step 2/omega = " + num(2/rate) + " s (" + contact
+                  + "); it would be unstable or inaccurate",
+                    "set timestep " + num(dtMax) + " or smaller (or a softer kn)"
+                );
+            }
+            Info<< "ekijoka: DEM contact: " << contact.c_str() << ", "
+                << (tContact > 0 ? tContact/demTimeStep_ : 0)
+                << " DEM steps per contact" << endl;
+        }
+    }
+
+    // 3. Coupling interval against the contact duration. Not refused: the
+    // DEM resolves the contact in its own steps and the run stays stable
+    // (particlesIntoWater couples every ~1e-3 s, about two contact
+    // durations); the fluid then sees a collision only as a jump between
+    // two coupling steps, with its load held over the contact.
+    if (tContact > 0 && dtCoupling > tContact)
+    {
+        Info<< "ekijoka: note: the coupling interval " << dtCoupling
+            << " s is longer than a contact (" << tContact << " s): the fluid's "
+            << "load is held constant through a collision" << endl;
+    }
+
+    // 4. Particle size against the cell size (IB only). The solid fraction
+    // ramps over solidWidth cells either side of its centre; below
+    // d/h = 2.52 w (3D; 2.31 w in 2D) no cell is fully solid (phiS < 1
+    // everywhere: the ramp's centre radius rho solves rho^3 + rho w^2 = R^3
+    // and phiS reaches 1 only if rho >= w) and the particle is all surface.
+    if (cellSize_ > 0 && cloud_.size() && ibDict_.valid())
+    {
+        const dictionary& ib = ibDict_->subDict("immersedBoundary");
+        const scalar w = ib.getOrDefault<scalar>("solidWidth", 1);
+        const bool twoD = mesh_.nGeometricD() == 2;
+        const scalar dhMin = (twoD ? 2.31 : 2.52)*w;
+        const scalar dh = 2*min(cloud_.radius)/cellSize_;
+        if (dh < dhMin)
+        {
+            inputError
+            (
+                deckName_, "diameter",
+                "the smallest particle is " + num(dh) + " cells across (h = "
+              + num(cellSize_) + " m); the immersed boundary needs at least "
+              + num(dhMin) + " (no cell would be fully solid with solidWidth "
+              + num(w) + ")",
+                "refine the mesh to h <= " + num(2*min(cloud_.radius)/dhMin)
+              + " m, or use larger particles, or run without immersedBoundary"
+            );
+        }
+        Info<< "ekijoka: smallest particle: d/h = " << dh;
+        if (dh < 4)
+        {
+            // bench-drag: C_D 9-36 % high at d/h = 4 (README)
+            Info<< " (coarse: about 6 cells per diameter are needed for "
+                << "drag within 10 %)";
+        }
+        Info<< endl;
+    }
+}
+
+
+Foam::string Foam::ekijoka::demCoupling::checkParticles
+(
+    const labelList& outside
+) const
+{
+    const scalar vMax = guards_.valid() ? guards_->maxVelocity() : GREAT;
+    auto finite = [](const vector& v)
+    {
+        return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+    };
+    auto lastCell = [&](const label i)
+    {
+        // the cell the particle was in at the last good step
+        const label k = lastGoodCloud_.id.find(cloud_.id[i]);
+        return k >= 0
+            ? ", last in " + guards_->describeCell(lastGoodCloud_.position[k])
+            : string();
+    };
+    forAll(cloud_.id, i)
+    {
+        const string who = "particle " + Foam::name(cloud_.id[i]);
+        if
+        (
+            !finite(cloud_.position[i]) || !finite(cloud_.velocity[i])
+         || !finite(cloud_.omega[i])
+        )
+        {
+            return who + " has a non-finite state (x " + Foam::name(cloud_.position[i])
+              + ", v " + Foam::name(cloud_.velocity[i]) + ")" + lastCell(i);
+        }
+        if (mag(cloud_.velocity[i]) > vMax)
+        {
+            return who + " at " + Foam::name(cloud_.position[i]) + " moves at "
+              + Foam::name(mag(cloud_.velocity[i])) + " m/s, above the bound "
+              + Foam::name(vMax) + " m/s (guards.maxVelocity)" + lastCell(i);
+        }
+    }
+    if (outside.size())
+    {
+        const label i = outside[0];
+        const boundBox bb(mesh_.points(), true);
+        return "particle " + Foam::name(cloud_.id[i]) + " left the mesh "
+          + Foam::name(bb.min()) + " - " + Foam::name(bb.max()) + ": now at "
+          + Foam::name(cloud_.position[i]) + lastCell(i);
+    }
+    return string();
+}

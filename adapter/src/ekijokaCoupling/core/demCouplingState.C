@@ -1,0 +1,199 @@
+// demCoupling: the state written at write times, read on a restart, and the
+// last good state written when the run is stopped (see demCoupling.H)
+
+#include "demCoupling.H"
+#include "dictionaryChecks.H"
+#include "OFstream.H"
+#include "IFstream.H"
+#include "OSspecific.H"
+#include <cstdio>
+
+namespace
+{
+
+// LIGGGHTS per-atom arrays (3 per atom, by tag) as vector fields and back
+Foam::vectorField toField(const std::vector<double>& a)
+{
+    Foam::vectorField f(a.size()/3);
+    forAll(f, i) f[i] = Foam::vector(a[3*i], a[3*i + 1], a[3*i + 2]);
+    return f;
+}
+
+std::vector<double> fromField(const Foam::vectorField& f)
+{
+    std::vector<double> a(3*f.size());
+    forAll(f, i)
+    {
+        for (int d = 0; d < 3; ++d) a[3*i + d] = f[i][d];
+    }
+    return a;
+}
+
+const char* const stateName = "ekijokaCoupling";
+
+} // End anonymous namespace
+
+
+Foam::fileName Foam::ekijoka::demCoupling::restartDir(const word& timeName) const
+{
+    // the master's time directory (processor0 in a parallel run): LIGGGHTS
+    // writes one restart file from its rank 0
+    fileName dir = mesh_.time().path()/timeName/"uniform";
+    Pstream::scatter(dir);
+    return dir;
+}
+
+
+Foam::fileName Foam::ekijoka::demCoupling::findRestart() const
+{
+    const Time& t = mesh_.time();
+    if (t.timeIndex() == 0 && t.value() == t.startTime().value() && t.value() == 0)
+    {
+        return fileName::null;
+    }
+    const fileName file = restartDir(t.timeName())/"liggghts.restart";
+    bool found = Pstream::master() && isFile(file);
+    Pstream::scatter(found);
+    if (!found)
+    {
+        inputError
+        (
+            "system/controlDict", "startFrom",
+            "the start time " + t.timeName() + " has no LIGGGHTS restart ("
+          + t.timeName() + "/uniform/liggghts.restart): the particles would start "
+            "afresh under a fluid at t = " + t.timeName(),
+            "start from a time written by interIbDemFoam (startFrom latestTime) "
+            "or from 0"
+        );
+    }
+    return file;
+}
+
+
+Foam::dictionary Foam::ekijoka::demCoupling::state() const
+{
+    dictionary d;
+    d.add("time", mesh_.time().value());
+    d.add("timeIndex", mesh_.time().timeIndex());
+    d.add("demStep", label(dem_->step()));
+    d.add("uncoupledTime", uncoupledTime_);
+    d.add("couplingTime", couplingTime_);
+    d.add("ids", cloud_.id);
+    d.add("acceleration", acceleration_);
+    d.add("angularAcceleration", angularAcceleration_);
+    d.add("virtualMassForce", virtualMassForce_);
+    d.add("virtualMassTorque", virtualMassTorque_);
+    // by tag: the forces that start the next DEM run ("pre no") and, for
+    // the last good state, the particles
+    d.add("demForce", toField(dem_->gather("f")));
+    d.add("demTorque", toField(dem_->gather("torque")));
+    d.add("demPosition", toField(dem_->gather("x")));
+    d.add("demVelocity", toField(dem_->gather("v")));
+    d.add("demOmega", toField(dem_->gather("omega")));
+    if (ib_) ib_->writeState(d);
+    return d;
+}
+
+
+void Foam::ekijoka::demCoupling::writeState
+(
+    const dictionary& state,
+    const word& timeName,
+    const bool rewind
+)
+{
+    const fileName dir = restartDir(timeName);
+    if (Pstream::master()) mkDir(dir);
+    if (rewind)
+    {
+        const vectorField x(state.get<vectorField>("demPosition"));
+        if (x.size() == label(dem_->nParticles()))
+        {
+            dem_->scatter("x", fromField(x));
+            dem_->scatter("v", fromField(state.get<vectorField>("demVelocity")));
+            dem_->scatter("omega", fromField(state.get<vectorField>("demOmega")));
+            dem_->command
+            (
+                "reset_timestep " + std::to_string(state.get<label>("demStep"))
+            );
+        }
+    }
+    dem_->command("write_restart " + dir/"liggghts.restart");
+
+    // every rank its own share (processorN/<time>/uniform)
+    const fileName mine = mesh_.time().path()/timeName/"uniform";
+    mkDir(mine);
+    OFstream os(mine/stateName);
+    os.precision(17);
+    os  << "FoamFile { version 2.0; format ascii; class dictionary; object "
+        << stateName << "; }\n";
+    state.write(os, false);
+}
+
+
+void Foam::ekijoka::demCoupling::restoreState()
+{
+    const Time& t = mesh_.time();
+    const fileName file = t.path()/t.timeName()/"uniform"/stateName;
+    if (!isFile(file))
+    {
+        inputErrorLocal
+        (
+            file, "", "missing: the coupling state belongs with the LIGGGHTS restart",
+            "restart from a time written by interIbDemFoam, with its uniform/ folder"
+        );
+    }
+    IFstream is(file);
+    restartState_.reset(new dictionary(is));
+    const dictionary& d = restartState_();
+    if (d.get<labelList>("ids") != cloud_.id)
+    {
+        inputError
+        (
+            file, "ids", "the particles of the coupling state are not those of "
+            "the LIGGGHTS restart",
+            "restart from a time written by interIbDemFoam in one piece"
+        );
+    }
+    uncoupledTime_ = d.get<scalar>("uncoupledTime");
+    couplingTime_ = d.get<scalar>("couplingTime");
+    acceleration_ = d.get<vectorField>("acceleration");
+    angularAcceleration_ = d.get<vectorField>("angularAcceleration");
+    virtualMassForce_ = d.get<vectorField>("virtualMassForce");
+    virtualMassTorque_ = d.get<vectorField>("virtualMassTorque");
+    // The unstopped run would start its next DEM run ("pre no") with the
+    // forces of its last DEM step (contacts with their half-step velocities,
+    // last loads); the set-up run recomputes them from the restart, so put
+    // those back.
+    dem_->setUp();
+    dem_->scatter("f", fromField(d.get<vectorField>("demForce")));
+    dem_->scatter("torque", fromField(d.get<vectorField>("demTorque")));
+    Info<< "ekijoka: restart from t = " << t.timeName() << " (" << restartFile_
+        << ", DEM step " << dem_->step() << ")" << endl;
+}
+
+
+void Foam::ekijoka::demCoupling::fail(const string& why, const string& fix)
+{
+    const Time& t = mesh_.time();
+    const word good = guards_.valid() ? guards_->goodTimeName() : t.timeName();
+    if (guards_.valid())
+    {
+        guards_->writeGood();
+        writeState(lastGood_, good, true);
+    }
+    if (Pstream::master())
+    {
+        std::fprintf
+        (
+            stderr,
+            "ekijoka: error: run stopped at step %ld (t = %s s): %s; last good "
+            "state (step %ld, t = %s s: fluid fields, uniform/liggghts.restart, "
+            "uniform/ekijokaCoupling) written to %s/; fix: %s\n",
+            long(t.timeIndex()), t.timeName().c_str(), why.c_str(),
+            long(guards_.valid() ? guards_->goodIndex() : t.timeIndex()),
+            good.c_str(), good.c_str(), fix.c_str()
+        );
+    }
+    exitAll(1);
+}

@@ -1,0 +1,240 @@
+#include "runGuards.H"
+#include "dictionaryChecks.H"
+#include "globalIndex.H"
+#include "OFstream.H"
+#include "OSspecific.H"
+#include <cmath>
+#include <sstream>
+
+namespace
+{
+
+bool isFiniteValue(const Foam::scalar s) { return std::isfinite(s); }
+bool isFiniteValue(const Foam::vector& v)
+{
+    return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+//- The first non-empty string over the ranks, on every rank
+Foam::string firstOverRanks(const Foam::string& local)
+{
+    using namespace Foam;
+    List<string> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = local;
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    for (const string& s : all)
+    {
+        if (!s.empty()) return s;
+    }
+    return string();
+}
+
+template<class Type>
+void copyAll
+(
+    const Foam::fvMesh& mesh,
+    Foam::PtrList<Type>& copies
+)
+{
+    using namespace Foam;
+    const wordList names(mesh.sortedNames<Type>());
+    copies.clear();
+    copies.setSize(names.size());
+    label n = 0;
+    for (const word& name : names)
+    {
+        const Type& f = mesh.lookupObject<Type>(name);
+        if (f.writeOpt() != IOobject::AUTO_WRITE) continue;
+        copies.set
+        (
+            n++,
+            new Type
+            (
+                IOobject
+                (
+                    name, mesh.time().timeName(), mesh,
+                    IOobject::NO_READ, IOobject::NO_WRITE, false
+                ),
+                f
+            )
+        );
+    }
+    copies.setSize(n);
+}
+
+//- Write a field into dir (regIOobject::write would move it to the current
+//  time's directory)
+template<class Type>
+void writeInto(const Foam::PtrList<Type>& fields, const Foam::fileName& dir)
+{
+    using namespace Foam;
+    for (const Type& f : fields)
+    {
+        OFstream os(dir/f.name(), f.time().writeFormat());
+        f.writeHeader(os);
+        f.writeData(os);
+        IOobject::writeEndDivider(os);
+    }
+}
+
+} // End anonymous namespace
+
+
+Foam::ekijoka::runGuards::runGuards
+(
+    const fvMesh& mesh,
+    const dictionary* dict,
+    const fileName& dictFile,
+    const vector& g,
+    const scalar particleSpeed
+)
+:
+    mesh_(mesh),
+    maxVelocity_(0),
+    goodTime_(mesh.time().value()),
+    goodIndex_(mesh.time().timeIndex()),
+    goodDeltaT_(mesh.time().deltaTValue()),
+    goodDeltaT0_(mesh.time().deltaT0Value())
+{
+    if (dict)
+    {
+        checkKeys(*dict, {"maxVelocity"}, dictFile);
+        maxVelocity_ = readOptional<scalar>(*dict, "maxVelocity", 0, dictFile);
+        if (dict->found("maxVelocity") && maxVelocity_ <= 0)
+        {
+            inputError
+            (
+                dictFile, "guards.maxVelocity",
+                "must be a speed above 0 m/s, not " + Foam::name(maxVelocity_),
+                "give the largest plausible speed in m/s, e.g. 'maxVelocity 20;'"
+            );
+        }
+    }
+    if (maxVelocity_ <= 0)
+    {
+        scalar U0 = particleSpeed;
+        if (mesh.foundObject<volVectorField>("U"))
+        {
+            const volVectorField& U = mesh.lookupObject<volVectorField>("U");
+            U0 = max(U0, gMax(mag(U.primitiveField())()));
+            for (const auto& pf : U.boundaryField())
+            {
+                U0 = max(U0, returnReduce(gMax(mag(pf)()), maxOp<scalar>()));
+            }
+        }
+        const scalar L = mag(mesh.bounds().span());
+        maxVelocity_ = 10*(Foam::sqrt(2*mag(g)*L) + U0);
+    }
+    Info<< "ekijoka: guards: stop at a non-finite field value or a speed above "
+        << maxVelocity_ << " m/s" << endl;
+}
+
+
+Foam::string Foam::ekijoka::runGuards::describeCell(const point& p) const
+{
+    const label c = mesh_.findCell(p);
+    string local;
+    if (c >= 0)
+    {
+        const globalIndex cells(mesh_.nCells());
+        local = "cell " + Foam::name(cells.toGlobal(c)) + " at "
+          + Foam::name(mesh_.C()[c]);
+    }
+    return firstOverRanks(local);
+}
+
+
+Foam::string Foam::ekijoka::runGuards::checkFluid() const
+{
+    const globalIndex cells(mesh_.nCells());
+    auto where = [&](const label c)
+    {
+        return "cell " + Foam::name(cells.toGlobal(c)) + " at "
+          + Foam::name(mesh_.C()[c]);
+    };
+    string local;
+    for (const word& name : mesh_.sortedNames<volScalarField>())
+    {
+        const scalarField& f = mesh_.lookupObject<volScalarField>(name);
+        forAll(f, c)
+        {
+            if (!isFiniteValue(f[c]))
+            {
+                local = name + " = " + Foam::name(f[c]) + " in " + where(c);
+                break;
+            }
+        }
+        if (!local.empty()) break;
+    }
+    if (local.empty())
+    {
+        for (const word& name : mesh_.sortedNames<volVectorField>())
+        {
+            const vectorField& f = mesh_.lookupObject<volVectorField>(name);
+            forAll(f, c)
+            {
+                if (!isFiniteValue(f[c]))
+                {
+                    local = name + " = " + Foam::name(f[c]) + " in " + where(c);
+                    break;
+                }
+            }
+            if (!local.empty()) break;
+        }
+    }
+    if (local.empty() && mesh_.foundObject<volVectorField>("U"))
+    {
+        const vectorField& U = mesh_.lookupObject<volVectorField>("U");
+        forAll(U, c)
+        {
+            if (mag(U[c]) > maxVelocity_)
+            {
+                local = "|U| = " + Foam::name(mag(U[c])) + " m/s, above the bound "
+                  + Foam::name(maxVelocity_) + " m/s (guards.maxVelocity), in "
+                  + where(c);
+                break;
+            }
+        }
+    }
+    return firstOverRanks(local);
+}
+
+
+void Foam::ekijoka::runGuards::keep()
+{
+    const Time& t = mesh_.time();
+    goodTime_ = t.value();
+    goodIndex_ = t.timeIndex();
+    goodDeltaT_ = t.deltaTValue();
+    goodDeltaT0_ = t.deltaT0Value();
+    copyAll(mesh_, scalars_);
+    copyAll(mesh_, vectors_);
+    copyAll(mesh_, fluxes_);
+}
+
+
+Foam::word Foam::ekijoka::runGuards::goodTimeName() const
+{
+    return mesh_.time().timeName(goodTime_);
+}
+
+
+void Foam::ekijoka::runGuards::writeGood() const
+{
+    const fileName timeDir = mesh_.time().path()/goodTimeName();
+    mkDir(timeDir/"uniform");
+    writeInto(scalars_, timeDir);
+    writeInto(vectors_, timeDir);
+    writeInto(fluxes_, timeDir);
+
+    // What Time writes at a write time, so that startFrom latestTime
+    // resumes with the step index (and the step) of the good state
+    OFstream os(timeDir/"uniform"/"time");
+    os.precision(17);
+    os  << "FoamFile { version 2.0; format ascii; class dictionary; "
+        << "location \"" << goodTimeName() << "/uniform\"; object time; }\n"
+        << "value " << goodTime_ << ";\nname \"" << goodTimeName() << "\";\n"
+        << "index " << goodIndex_ << ";\ndeltaT " << goodDeltaT_
+        << ";\ndeltaT0 " << goodDeltaT0_ << ";\n";
+}
