@@ -3,10 +3,10 @@ import argparse
 import sys
 
 from ._errors import EkijokaError
-from .commands import bench_advection, bench_drag, bench_settling, clone, heights, plot, repose, snapshots
+from .commands import bench_advection, bench_drag, bench_settling, clone, foam_error, heights, plot, repose, snapshots
 
 COMMANDS = {"bench-drag": bench_drag, "bench-settling": bench_settling, "clone": clone, "heights": heights, "plot": plot, "snapshots": snapshots, "repose": repose,
-            "bench-advection": bench_advection}
+            "bench-advection": bench_advection, "foam-error": foam_error}
 
 
 def main(argv=None):

@@ -266,7 +266,9 @@ void Foam::ekijoka::demCoupling::attach(immersedBoundary& ib)
         new runGuards
         (
             mesh_, guardsDict_.valid() ? &guardsDict_() : nullptr,
-            dictFile_, g_, maxParticleSpeed()
+            dictFile_, g_, maxParticleSpeed(),
+            restartState_.valid()
+          ? restartState_->getOrDefault<scalar>("maxVelocity", 0) : 0
         )
     );
     if (restartState_.valid())

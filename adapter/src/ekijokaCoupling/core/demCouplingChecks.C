@@ -131,6 +131,27 @@ void Foam::ekijoka::demCoupling::checkStability(const Time& runTime) const
             );
             Co = 0.5*gMax(sumPhi/mesh_.V().field())*dt;
         }
+        // and |U| dt/h of the initial cell velocities: interFoam projects
+        // phi before its first step, so a flow that phi cannot show yet
+        // (a velocity set in 0/U) is still seen
+        if (mesh_.foundObject<volVectorField>("U"))
+        {
+            const vectorField& U = mesh_.lookupObject<volVectorField>("U");
+            const scalarField& V = mesh_.V();
+            scalar thickness = 0;
+            for (direction d = 0; d < 3; ++d)
+            {
+                if (mesh_.geometricD()[d] < 0) thickness = mesh_.bounds().span()[d];
+            }
+            scalar CoU = 0;
+            forAll(U, c)
+            {
+                const scalar h = thickness > 0
+                    ? Foam::sqrt(V[c]/thickness) : Foam::cbrt(V[c]);
+                CoU = max(CoU, mag(U[c])*dt/h);
+            }
+            Co = max(Co, returnReduce(CoU, maxOp<scalar>()));
+        }
         if (Co > 1)
         {
             inputError
@@ -208,7 +229,7 @@ void Foam::ekijoka::demCoupling::checkStability(const Time& runTime) const
                 );
             }
             Info<< "ekijoka: DEM contact: " << contact.c_str() << ", "
-                << (tContact > 0 ? tContact/demTimeStep_ : 0)
+                << label(tContact > 0 ? tContact/demTimeStep_ : 0)
                 << " DEM steps per contact" << endl;
         }
     }

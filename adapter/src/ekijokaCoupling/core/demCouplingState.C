@@ -78,6 +78,7 @@ Foam::dictionary Foam::ekijoka::demCoupling::state() const
     d.add("demStep", label(dem_->step()));
     d.add("uncoupledTime", uncoupledTime_);
     d.add("couplingTime", couplingTime_);
+    d.add("maxVelocity", guards_.valid() ? guards_->maxVelocity() : 0);
     d.add("ids", cloud_.id);
     d.add("acceleration", acceleration_);
     d.add("angularAcceleration", angularAcceleration_);

@@ -87,7 +87,8 @@ Foam::ekijoka::runGuards::runGuards
     const dictionary* dict,
     const fileName& dictFile,
     const vector& g,
-    const scalar particleSpeed
+    const scalar particleSpeed,
+    const scalar restored
 )
 :
     mesh_(mesh),
@@ -110,6 +111,10 @@ Foam::ekijoka::runGuards::runGuards
                 "give the largest plausible speed in m/s, e.g. 'maxVelocity 20;'"
             );
         }
+    }
+    if (maxVelocity_ <= 0 && restored > 0)
+    {
+        maxVelocity_ = restored;
     }
     if (maxVelocity_ <= 0)
     {

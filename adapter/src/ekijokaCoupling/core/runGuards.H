@@ -59,14 +59,17 @@ class runGuards
 
 public:
 
-    //- particleSpeed: the largest particle speed at the start
+    //- particleSpeed: the largest particle speed at the start; restored:
+    //  the bound of the run this one restarts (0: none), so that a restart
+    //  keeps the bound of the unstopped run
     runGuards
     (
         const fvMesh& mesh,
         const dictionary* dict,
         const fileName& dictFile,
         const vector& g,
-        const scalar particleSpeed
+        const scalar particleSpeed,
+        const scalar restored
     );
 
 

@@ -1,0 +1,143 @@
+"""Restart (issue 6, item 4): a run stopped at a write time and restarted with startFrom
+latestTime continues like the unstopped run.
+
+The case carries every kind of state the coupling keeps between steps: resolved particles
+(the IB load computed at one step and sent at the next, the inner-fluid momentum of the
+last step, the forcing field), the virtual mass (its lagged acceleration), a heavy particle
+resting and sliding on the floor (LIGGGHTS's tangential contact history) and the forces
+that start the next DEM run. The deck follows the restart convention of the README."""
+import shutil
+
+import numpy as np
+import pytest
+
+import ekijoka
+from foamcase import DECK_FOOTER, BoxCase, error_lines, run, run_solver
+
+W, H = 0.09, 0.06
+T = 0.025
+N = (27, 18)            # h = 3.33 mm: d/h = 6
+D, R = 0.02, 0.01
+END, STOP = 0.06, 0.04  # 60 steps of 1 ms; stopped after 40 (a write time)
+
+
+# particle centres (x): 10 mm or more clear of the walls and of the processor boundary
+# of the 2-rank runs (x = 0.045), or the light one across it ("cut")
+CLEAR = (0.02, 0.068)
+CUT = (0.02, 0.045)
+
+
+def restart_deck(xs=CLEAR):
+    walls = "".join(f"fix {n} all wall/gran model hooke/stiffness tangential history primitive type 1 {p} "
+                    "absolute_damping on\n"
+                    for n, p in (("floor", "yplane 0.0"), ("top", f"yplane {H}"),
+                                 ("left", "xplane 0.0"), ("right", f"xplane {W}")))
+    return f"""variable restart index 0
+atom_style granular
+atom_modify map array
+boundary f f p
+newton off
+communicate single vel yes
+units si
+if "${{restart}} == 1" then "jump SELF restarted"
+region box block 0 {W} 0 {H} 0 {T} units box
+create_box 1 box
+create_atoms 1 single {xs[0]} {R + 0.0005} {T / 2} units box
+create_atoms 1 single {xs[1]} 0.03 {T / 2} units box
+set atom 1 diameter {D} density 2000
+set atom 2 diameter {D} density 500
+velocity all set 0.05 0 0 units box
+jump SELF settings
+label restarted
+read_restart ${{restartFile}}
+label settings
+neighbor 0.001 bin
+neigh_modify delay 0
+fix kn all property/global kn peratomtypepair 1 1.0e4
+fix kt all property/global kt peratomtypepair 1 2.5e3
+fix cn all property/global gamman_abs peratomtypepair 1 0.5
+fix ct all property/global gammat_abs peratomtypepair 1 0.25
+fix mu all property/global coefficientFriction peratomtypepair 1 0.5
+pair_style gran model hooke/stiffness tangential history absolute_damping on
+pair_coeff * *
+timestep 1e-5
+fix gravi all gravity 9.81 vector 0 -1 0
+""" + walls + DECK_FOOTER
+
+
+def tank(root, end, xs=CLEAR):
+    props = 'deck "DEM/in.liggghts";\nimmersedBoundary { virtualMass 1.5; referenceDensity 1000; }\n'
+    return BoxCase(root, hi=(W, H, T), cells=(*N, 1), g=(0.0, -9.81, 0.0), empty_z=True, sigma=0.0,
+                   deck=restart_deck(xs), dem_properties=props, end_time=end, write_interval=0.02,
+                   delta_t=1e-3, decomposition=(2, 1, 1)).write()
+
+
+def continue_to(case, end, env, nprocs):
+    ctrl = case.root / "system/controlDict"
+    ctrl.write_text(ctrl.read_text().replace("startFrom startTime", "startFrom latestTime")
+                    .replace(f"endTime {STOP!r}", f"endTime {end!r}"))
+    cmd = ["mpirun", "-np", str(nprocs), "interIbDemFoam", "-parallel"] if nprocs > 1 else ["interIbDemFoam"]
+    return run(cmd, case.root, env)
+
+
+def final_state(case):
+    h = ekijoka.read_particles(case.root / "postProcessing/particles.csv")
+    rows = h.at(h.times[-1])
+    assert h.times[-1] == pytest.approx(END)
+    order = np.argsort(rows["id"])
+    return (np.column_stack([rows[k][order] for k in "xyz"]),
+            np.column_stack([rows[k][order] for k in ("vx", "vy", "vz")]))
+
+
+def relative(a, b):
+    return float(np.max(np.abs(a - b)) / np.max(np.abs(b)))
+
+
+@pytest.mark.parametrize("nprocs, xs, tol", [(1, CLEAR, 1e-10), (2, CLEAR, 1e-10), (2, CUT, 1e-5)],
+                         ids=["1rank", "2ranks", "2ranks-cut"])
+def test_stopped_and_restarted_run_continues_like_the_unstopped_one(tmp_path, foam_env, nprocs, xs, tol):
+    """Positions 20 steps after the restart to 1e-10 relative on 1 and 2 ranks (the fields
+    are written with 12 digits). Known defect: on 2 ranks with a particle across the
+    processor boundary the first fluid step after the restart differs (README: Restart)."""
+    full = tank(tmp_path / "full", END, xs)
+    run_solver(full.root, foam_env, nprocs=nprocs)
+    part = tank(tmp_path / "part", STOP, xs)
+    run_solver(part.root, foam_env, nprocs=nprocs)
+    proc = continue_to(part, END, foam_env, nprocs)
+    assert "ekijoka: restart from t = 0.04" in proc.stdout
+    x_full, v_full = final_state(full)
+    x_part, v_part = final_state(part)
+    # the heavy particle is at the floor (the contact history matters)
+    assert x_full[0, 1] < R * 1.05
+    dx, dv = relative(x_part, x_full), relative(v_part, v_full)
+    print(f"restart on {nprocs} rank(s): positions {dx:.2e}, velocities {dv:.2e} (relative)")
+    assert dx < tol
+
+
+def test_restart_needs_the_deck_convention(tmp_path, foam_env):
+    """A deck that creates its particles again on a restart is refused, with the fix."""
+    case = tank(tmp_path / "plain", STOP)
+    run_solver(case.root, foam_env)
+    deck = case.root / "DEM/in.liggghts"
+    deck.write_text(deck.read_text().replace('if "${restart} == 1" then "jump SELF restarted"\n', ""))
+    ctrl = case.root / "system/controlDict"
+    ctrl.write_text(ctrl.read_text().replace("startFrom startTime", "startFrom latestTime"))
+    proc = run(["interIbDemFoam"], case.root, foam_env, check=False)
+    lines = error_lines(proc)
+    assert proc.returncode != 0 and len(lines) == 1, lines
+    assert "DEM/in.liggghts: read_restart:" in lines[0] and "${restartFile}" in lines[0]
+
+
+def test_start_time_without_a_liggghts_restart_is_refused(tmp_path, foam_env):
+    """Fluid fields at t > 0 (copied by hand) without the DEM state: refused, not started
+    with the particles of t = 0 under a fluid of t = 0.02."""
+    case = tank(tmp_path / "copied", STOP)
+    shutil.copytree(case.root / "0", case.root / "0.02")
+    ctrl = case.root / "system/controlDict"
+    ctrl.write_text(ctrl.read_text().replace("startFrom startTime", "startFrom latestTime"))
+    run_solver_only = run
+    run_solver_only(["blockMesh"], case.root, foam_env)
+    proc = run_solver_only(["interIbDemFoam"], case.root, foam_env, check=False)
+    lines = error_lines(proc)
+    assert proc.returncode != 0 and len(lines) == 1, lines
+    assert "system/controlDict: startFrom:" in lines[0] and "no LIGGGHTS restart" in lines[0]
