@@ -3,7 +3,7 @@ import os
 
 import pytest
 
-from foamcase import DECK_FOOTER, BoxCase, deck_header, error_lines, run_solver
+from foamcase import DECK_FOOTER, BoxCase, deck_header, error_lines, mpirun, run, run_solver
 
 GOOD_DECK = (deck_header((0, 0, 0), (0.1, 0.1, 0.1)) + "create_atoms 1 single 0.05 0.05 0.05 units box\n"
              "set atom 1 diameter 0.01 density 2500\n" + DECK_FOOTER)
@@ -112,3 +112,94 @@ def test_probe_inside_the_forcing_band(tmp_path, foam_env):
 def test_virtual_mass_without_reference_density(tmp_path, foam_env):
     c = case(tmp_path, dem_properties=GOOD_PROPS + "immersedBoundary { virtualMass 1.5; }\n")
     expect_error(c, foam_env, "immersedBoundary.referenceDensity", "missing", "referenceDensity 1000;")
+
+
+# --- issue 6: more inputs ----------------------------------------------------------------
+
+TWO = (deck_header((0, 0, 0), (0.1, 0.1, 0.1)) + "create_atoms 1 single 0.05 0.05 0.05 units box\n"
+       "create_atoms 1 single 0.058 0.05 0.05 units box\nset group all diameter 0.01 density 2500\n"
+       + DECK_FOOTER)
+
+
+def test_overlapping_initial_particles(tmp_path, foam_env):
+    """Centres 8 mm apart with d = 10 mm: 20 % of d overlap."""
+    c = case(tmp_path, deck=TWO)
+    line = expect_error(c, foam_env, "in.liggghts", "create_atoms", "particles 1 and 2 overlap by 20 %")
+    assert "at least a diameter apart" in line
+
+
+def test_density_in_the_wrong_unit(tmp_path, foam_env):
+    c = case(tmp_path, deck=GOOD_DECK.replace("density 2500", "density 2.5"))
+    expect_error(c, foam_env, "in.liggghts", "density", "2.5 kg/m^3", "2500, not 2.5")
+
+
+def test_diameter_in_the_wrong_unit(tmp_path, foam_env):
+    c = case(tmp_path, deck=GOOD_DECK.replace("diameter 0.01", "diameter 10"))
+    expect_error(c, foam_env, "in.liggghts", "diameter", "wider than the mesh", "metres")
+
+
+def test_misspelt_guard_key(tmp_path, foam_env):
+    c = case(tmp_path, dem_properties=GOOD_PROPS + "guards { maxVelocty 20; }\n")
+    expect_error(c, foam_env, "constant/demProperties", "guards.maxVelocty", "maxVelocity")
+
+
+def test_negative_velocity_bound(tmp_path, foam_env):
+    c = case(tmp_path, dem_properties=GOOD_PROPS + "guards { maxVelocity -1; }\n")
+    expect_error(c, foam_env, "guards.maxVelocity", "above 0 m/s")
+
+
+# Where OpenFOAM or LIGGGHTS stop on their own, the solver's output is theirs (a banner of
+# 10-80 lines naming file, entry and line); the runner (runEkijoka) then prints the one line
+# of `ekijoka foam-error`, which is what these tests check.
+
+def condensed(case, env, nprocs=1, solver_np=None):
+    from ekijoka._foamerror import condense
+    run(["blockMesh"], case.root, env)
+    if nprocs > 1:
+        run(["decomposePar", "-force"], case.root, env)
+        proc = run(mpirun(solver_np or nprocs) + ["interIbDemFoam", "-parallel"], case.root, env, check=False)
+    else:
+        proc = run(["interIbDemFoam"], case.root, env, check=False)
+    assert proc.returncode != 0
+    line = condense(proc.stdout + proc.stderr, case.root)
+    print(line)
+    assert line and line.startswith("ekijoka: error: ") and "; fix: " in line and "\n" not in line
+    return line
+
+
+def test_unknown_scheme(tmp_path, foam_env):
+    c = case(tmp_path)
+    schemes = c.root / "system/fvSchemes"
+    schemes.write_text(schemes.read_text().replace("Gauss vanLeer", "Gauss vanLeerr"))
+    line = condensed(c, foam_env)
+    assert "system/fvSchemes: divSchemes.div(phi,alpha) (line" in line
+    assert "vanLeerr" in line and "did you mean vanLeer" in line
+
+
+def test_missing_initial_field(tmp_path, foam_env):
+    c = case(tmp_path)
+    (c.root / "0/U").unlink()
+    line = condensed(c, foam_env)
+    assert line.startswith("ekijoka: error: 0/U: cannot find file") and "create it" in line
+
+
+def test_non_numeric_initial_value(tmp_path, foam_env):
+    c = case(tmp_path)
+    u = c.root / "0/U"
+    u.write_text(u.read_text().replace("uniform (0 0 0)", "uniform (nan 0 0)"))
+    line = condensed(c, foam_env)
+    assert "0/U: internalField (line" in line and "'nan'" in line and "give a scalar value" in line
+
+
+def test_decomposition_not_matching_the_ranks(tmp_path, foam_env):
+    """Decomposed for 4 ranks, started on 2."""
+    c = case(tmp_path, decomposition=(1, 1, 4))
+    line = condensed(c, foam_env, nprocs=4, solver_np=2)
+    assert "system/decomposeParDict: numberOfSubdomains:" in line
+    assert "numberOfSubdomains 2" in line and "mpirun -np 4" in line
+
+
+def test_unknown_contact_model_in_the_deck(tmp_path, foam_env):
+    c = case(tmp_path, deck=GOOD_DECK.replace("model hooke/stiffness", "model hookee"))
+    line = condensed(c, foam_env)
+    assert "LIGGGHTS deck: 'pair_style gran model hookee" in line and "Invalid model" in line

@@ -122,7 +122,8 @@ void Foam::ekijoka::demCoupling::read(const dictionary& dict)
                 "write guards { maxVelocity 20; }"
             );
         }
-        guardsDict_.reset(new dictionary(dict.subDict("guards")));
+        // the whole dictionary, so that messages name "guards.key"
+        guardsDict_.reset(new dictionary(dict));
     }
 
     restartFile_ = findRestart();
@@ -265,7 +266,7 @@ void Foam::ekijoka::demCoupling::attach(immersedBoundary& ib)
     (
         new runGuards
         (
-            mesh_, guardsDict_.valid() ? &guardsDict_() : nullptr,
+            mesh_, guardsDict_.valid() ? &guardsDict_->subDict("guards") : nullptr,
             dictFile_, g_, maxParticleSpeed(),
             restartState_.valid()
           ? restartState_->getOrDefault<scalar>("maxVelocity", 0) : 0
