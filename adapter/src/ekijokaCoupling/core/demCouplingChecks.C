@@ -235,10 +235,10 @@ void Foam::ekijoka::demCoupling::checkStability(const Time& runTime) const
     }
 
     // 3. Coupling interval against the contact duration. Not refused: the
-    // DEM resolves the contact in its own steps and the run stays stable
-    // (particlesIntoWater couples every ~1e-3 s, about two contact
-    // durations); the fluid then sees a collision only as a jump between
-    // two coupling steps, with its load held over the contact.
+    // DEM resolves the contact in its own steps; the fluid sees a collision
+    // only as a jump between two coupling steps, with its load held over the
+    // contact. That limits accuracy, not stability (Kempe & Froehlich 2012
+    // stretch collisions over about ten fluid steps for accuracy).
     if (tContact > 0 && dtCoupling > tContact)
     {
         Info<< "ekijoka: note: the coupling interval " << dtCoupling
