@@ -199,7 +199,8 @@ PIMPLE { momentumPredictor yes; nOuterCorrectors 1; nCorrectors 2; nNonOrthogona
 
 def run(cmd, cwd, env, check=True, timeout=900):
     """Run a command in a case; on an unexpected failure show the end of its output."""
-    proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout)
+    proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, errors="replace",
+                          timeout=timeout)
     if check and proc.returncode != 0:
         tail = "\n".join((proc.stdout + proc.stderr).splitlines()[-40:])
         raise AssertionError(f"{' '.join(map(str, cmd))} failed in {cwd} ({proc.returncode}):\n{tail}")
