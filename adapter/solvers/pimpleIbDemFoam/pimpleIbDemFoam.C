@@ -97,6 +97,7 @@ int main(int argc, char *argv[])
             #include "ibLoads.H"
         }
 
+        coupling.checkStep();   // a broken step stops here, unwritten
         runTime.write();
         coupling.write(runTime);
 
