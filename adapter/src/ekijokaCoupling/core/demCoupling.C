@@ -149,7 +149,7 @@ void Foam::ekijoka::demCoupling::read(const dictionary& dict)
     {
         inputError
         (
-            deckName, "read_restart",
+            deckName_, "read_restart",
             "restarting from " + restartFile_ + ", but the deck created its "
             "particles afresh (the DEM step is 0)",
             "make the deck read_restart ${restartFile} when ${restart} is 1 "
