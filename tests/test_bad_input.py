@@ -1,5 +1,6 @@
 """Bad input: one line naming the file, the key and the fix, and a non-zero exit."""
 import os
+import re
 
 import pytest
 
@@ -186,7 +187,7 @@ def test_missing_initial_field(tmp_path, foam_env):
 def test_non_numeric_initial_value(tmp_path, foam_env):
     c = case(tmp_path)
     u = c.root / "0/U"
-    u.write_text(u.read_text().replace("uniform (0 0 0)", "uniform (nan 0 0)"))
+    u.write_text(re.sub(r"internalField uniform \([^)]*\)", "internalField uniform (nan 0 0)", u.read_text()))
     line = condensed(c, foam_env)
     assert "0/U: internalField (line" in line and "'nan'" in line and "give a scalar value" in line
 

@@ -15,7 +15,7 @@ MASS = RHO * math.pi / 6 * D**3
 
 
 def one_particle(kn=1.0e4, z=0.05, velocity=None, box_hi=(0.1, 0.1, 0.1), d=D, density=RHO):
-    deck = deck_header((0, 0, 0), box_hi).replace("kn peratomtypepair 1 1.0e4", f"kn peratomtypepair 1 {kn!r}")
+    deck = deck_header((0, 0, 0), box_hi, kn=kn)
     deck += f"create_atoms 1 single 0.05 0.05 {z} units box\nset atom 1 diameter {d} density {density}\n"
     if velocity:
         deck += "velocity all set %r %r %r units box\n" % velocity
@@ -71,7 +71,7 @@ def test_fluid_courant_number_of_a_fixed_step_is_refused(tmp_path, foam_env):
     """2 m/s through 25 mm cells at deltaT 0.02 s: Co = U dt/h = 1.6 > 1."""
     c = BoxCase(tmp_path / "co", deck=one_particle(), delta_t=0.02, end_time=0.04).write()
     u = c.root / "0/U"
-    u.write_text(u.read_text().replace("uniform (0 0 0)", "uniform (2 0 0)"))
+    u.write_text(re.sub(r"internalField uniform \([^)]*\)", "internalField uniform (2 0 0)", u.read_text()))
     line = single_error(run_solver(c.root, foam_env, check=False))
     assert "system/controlDict: deltaT:" in line and "Courant number is" in line
     assert number_after(line, "Courant number is") == pytest.approx(1.6, rel=1e-5)

@@ -67,8 +67,10 @@
     // A vofAdvection method's rhoPhi need not be the flux that changed rho
     // (CULtangent's is not): interFoam's continuity-error term then keeps
     // the transport of U non-conservative but correct (METHODS.md §3). For
-    // the conservative methods it is at the level of the solver tolerance.
-    if (vofAdvector.valid())
+    // the conservative methods it is at the level of the solver tolerance;
+    // MULES's rhoPhi is interFoam's own, so it gets no term and stays
+    // interFoam bit for bit (test_vof_interibdemfoam.py).
+    if (vofAdvector.valid() && vofAdvector->type() != "MULES")
     {
         tConvection.ref() -= fvm::Sp(fvc::ddt(rho) + fvc::div(rhoPhi), U);
     }
