@@ -12,12 +12,12 @@ on the square. Metrics per run:
 - interface thickness: cells with 0.01 < alpha < 0.99 per cell length of the exact
   perimeter, at the end;
 - the wall time of vofAdvectionFoam's time loop (no start-up)."""
-import csv
 import shutil
 from pathlib import Path
 
 import numpy as np
 
+from ._benchmark import write_csv
 from ._vofcase import BENCHMARKS, METHODS, VofCase, area_fractions, interface_thickness
 
 MESHES = (32, 64, 128)
@@ -79,13 +79,6 @@ def run_benchmark(outdir, meshes=MESHES, methods=METHODS + tuple(VARIANTS), benc
     plot_shapes(finest, outdir)
     plot_cost(rows, outdir)
     return rows
-
-
-def write_csv(rows, path):
-    with open(path, "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
 
 
 def markdown_table(rows) -> str:
