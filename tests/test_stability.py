@@ -99,15 +99,27 @@ def test_neutral_particle_in_shear_flow(sheared):
     assert_bounded(m)
 
 
-@pytest.mark.xfail(strict=True, reason="rotational instability of the explicit torque "
-                   "coupling at d/h = 4: the spin oscillates between 0.6 and 2.8 times "
-                   "rate/2 (README, Hard cases)")
-def test_neutral_particle_spins_no_faster_than_the_fluid(sheared):
-    """A free cylinder in simple shear turns at rate/2 in creeping flow and slower at
-    finite Reynolds number; 10 % is allowed for the coarse mesh."""
-    hc, _ = sheared
-    wz = hc.particles().trajectory(1)["wz"]
-    assert np.abs(wz).max() <= 1.1 * hc.info["rate"] / 2, np.abs(wz).max()
+def spin_outside_the_fluid_rate(hc):
+    """How far the particle's spin leaves [0, rate/2] (in units of rate/2): a free
+    particle in shear turns with the flow and no faster than the fluid (rate/2 in creeping
+    flow, less at finite Reynolds number)."""
+    spin = -hc.particles().trajectory(1)["wz"] / (hc.info["rate"] / 2)
+    return float(max(spin.max() - 1, -spin.min(), 0))
+
+
+def test_neutral_particle_spin_is_resolved_at_d_h_12(sheared, tmp_path, foam_env):
+    """At d/h = 4 the particle drifts across the mesh and the spin leaves the physical
+    range by more than rate/2 (measured: up to 2.8 x rate/2; at d/h = 8 it turns against
+    the shear at 0.76 x rate/2). At d/h = 12 (10 s) it stays within 10 % of the range."""
+    coarse, _ = sheared
+    fine = CASES["shear"](tmp_path / "shear12", h=D / 12)
+    fine.run(foam_env)
+    assert_bounded(fine.measure())
+    excess_fine = spin_outside_the_fluid_rate(fine)
+    excess_coarse = spin_outside_the_fluid_rate(coarse)
+    print("spin outside [0, rate/2]: d/h 4", excess_coarse, "d/h 12", excess_fine)
+    assert excess_fine < 0.1, excess_fine
+    assert excess_fine <= excess_coarse, (excess_coarse, excess_fine)   # falls with h
 
 
 @pytest.mark.xfail(run=False, reason="blows up at t = 0.097 s: particle spins grow first "

@@ -99,7 +99,7 @@ int main(int argc, char *argv[])
         if (ib.active())
         {
             ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::ib);
-            ib.update(rho, U);
+            ib.update(rho, U, g.value());
         }
 
         {

@@ -10,6 +10,6 @@ ekijoka::immersedBoundary ib
 coupling.attach(ib);
 if (ib.active())
 {
-    ib.update(rhoIb(), U);
+    ib.update(rhoIb(), U, scene.g());
 }
 coupling.write(runTime);

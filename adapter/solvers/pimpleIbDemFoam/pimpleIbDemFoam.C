@@ -83,7 +83,7 @@ int main(int argc, char *argv[])
         if (ib.active())
         {
             ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::ib);
-            ib.update(rhoIb(), U);
+            ib.update(rhoIb(), U, scene.g());
         }
 
         {

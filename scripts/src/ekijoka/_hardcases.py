@@ -189,15 +189,19 @@ def wall_hit(root, speed=1.0, end_time=0.06) -> HardCase:
     return hc
 
 
-def shear_flow(root, rate=2.0, end_time=1.0) -> HardCase:
+def shear_flow(root, rate=2.0, end_time=1.0, h=H_CELL) -> HardCase:
     """A neutrally buoyant particle (SG 1.0), at rest at first, in the middle of a simple
     shear flow u = rate (y - H/2) in water: periodic in x, slip walls at y = 0 and H, where
     the linear profile is a steady solution (viscous decay time H^2/nu ~ 1e4 s). It spins
-    up toward rate/2; the density ratio 1 is where explicit coupling fails without the
-    inner-fluid momentum and the virtual mass."""
+    up toward rate/2, slowly (particle Reynolds number rate R^2/nu = 200); the density
+    ratio 1 is where explicit coupling fails without the inner-fluid momentum and the
+    virtual mass. Once the particle drifts off the line where the flow is at rest, it
+    moves through the mesh and the staircase of forced cells turns it: at d/h = 4 up to
+    2.8 x rate/2 or against the shear (README, Hard cases); the error falls with h."""
     W, H = 0.2, 0.1
     hc = tank(root, "neutral particle in shear", W, H, [Particle(W / 2, H / 2, sg=1.0)],
-              end_time=end_time, write=0.02, delta_t=1e-3, max_delta_t=0.01, periodic_x=True)
+              end_time=end_time, write=0.02, delta_t=1e-3, max_delta_t=0.01, periodic_x=True,
+              h=h)
     hc.info.update(rate=rate)
     r, (nx, ny, _) = hc.root, hc.case.cells
     foam_file(r / "system/blockMeshDict", (r / "system/blockMeshDict").read_text().split("\n\n", 1)[1]
@@ -222,7 +226,7 @@ def shear_flow(root, rate=2.0, end_time=1.0) -> HardCase:
 
 def settling_bed(root, n=300, end_time=0.5, seed=1) -> HardCase:
     """n sand grains (SG 2.65, d = 2 mm +- 10 %, d/h = 4 at the mean) released from a
-    loose jiggled lattice in a water-filled tank 20 d wide: they settle into a bed about
+    loose jiggled lattice (no two closer than 1.11 d, the largest diameter 1.1 d) in a water-filled tank 20 d wide: they settle into a bed about
     13 d deep and come to rest. Contacts: kn 1e3 N/m (a 0.2 m/s impact overlaps by 1 % of
     d, the bed's weight by 0.05 %), damping ratio about 0.3 (they last 0.3 ms)."""
     d = 0.002
@@ -231,7 +235,7 @@ def settling_bed(root, n=300, end_time=0.5, seed=1) -> HardCase:
     ps = []
     for k in range(n):
         row, col = divmod(k, per_row)
-        ps.append(Particle(float((col + 0.5) * 1.25 * d + rng.uniform(-0.1, 0.1) * d),
+        ps.append(Particle(float((col + 0.5) * 1.25 * d + rng.uniform(-0.07, 0.07) * d),
                            (1.5 + 1.25 * row) * d, sg=2.65, d=float(d * rng.uniform(0.9, 1.1))))
     contact = dict(kn=1.0e3, kt=2.5e2, gamman=0.05, gammat=0.025, friction=0.3)
     hc = tank(root, f"{n} grains settling into a bed", 20 * d, 30 * d, ps, end_time=end_time,

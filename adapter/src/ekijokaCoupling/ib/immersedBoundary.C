@@ -322,7 +322,8 @@ void Foam::ekijoka::immersedBoundary::innerMomentum
 void Foam::ekijoka::immersedBoundary::update
 (
     const volScalarField& rho,
-    const volVectorField& U
+    volVectorField& U,
+    const vector& g
 )
 {
     if (!active_) return;
@@ -341,7 +342,44 @@ void Foam::ekijoka::immersedBoundary::update
         impulse_ = Zero;
         angImpulse_ = Zero;
         impulseTime_ = 0;
+        startParticles(rho, U, g);
         innerMomentum(rho, U, momentum0_, angMomentum0_);
+    }
+}
+
+
+void Foam::ekijoka::immersedBoundary::startParticles
+(
+    const volScalarField& rho,
+    volVectorField& U,
+    const vector& g
+)
+{
+    // Without this, the first step's forcing would bring the fluid inside
+    // from the flow's velocity to the particle's in one step, and the part
+    // of that impulse the inner momentum does not weigh in (the forced
+    // cells where phiS < 1) would kick the particle: a sphere placed at rest
+    // in a shear flow spun at 0.3 rate/2 after one step, a disk spinning in
+    // water at rest lost 60 % of its spin.
+    const vectorField& C = mesh_.C();
+    for (const label c : cells_)
+    {
+        if (dist_[c] > 0) continue;
+        const label p = nearest_[c];
+        U[c] = cloud_.velocity[p]
+          + (cloud_.omega[p] ^ relative(C[c] - cloud_.position[p]));
+    }
+    U.correctBoundaryConditions();
+
+    // The load is sent one coupling step late: the first DEM step would see
+    // gravity alone (a neutral particle sank at 0.4 g for that step and
+    // kept the speed)
+    const scalarField& V = mesh_.V();
+    startForce_.setSize(cloud_.size());
+    startForce_ = Zero;
+    for (const label c : cells_)
+    {
+        startForce_[nearest_[c]] -= phiS_[c]*rho[c]*V[c]*g;
     }
 }
 
@@ -521,30 +559,48 @@ void Foam::ekijoka::immersedBoundary::computeLoads
 
 void Foam::ekijoka::immersedBoundary::addLoads(particleCloud& cloud)
 {
-    if (!active_ || impulseTime_ <= 0 || ids_ != cloud.id) return;
-    if (emptyDir_ < 0)
+    if (!active_ || ids_ != cloud.id) return;
+    if (impulseTime_ > 0)
     {
-        cloud.force += impulse_/impulseTime_;
-        cloud.torque += angImpulse_/impulseTime_;
+        addScaled(cloud, impulse_/impulseTime_, angImpulse_/impulseTime_);
     }
-    else
+    else if (startForce_.size() == cloud.size())
     {
-        // 2D: the flow acts on a disk of the mesh's thickness t, LIGGGHTS moves
-        // a sphere. Scale the load by the mass ratio so that both accelerate
-        // alike: F_sphere = F_disk m_s/m_d with m_s/m_d = 4R/(3t), and
-        // T_sphere = T_disk I_s/I_d = 0.8 (m_s/m_d) T_disk (I_s = 2/5 m_s R^2,
-        // I_d = 1/2 m_d R^2). Gravity and contacts act on the sphere as usual.
-        const scalar t = mesh_.bounds().span()[emptyDir_];
-        forAll(cloud.id, i)
-        {
-            const scalar ratio = 4*cloud.radius[i]/(3*t);
-            cloud.force[i] += ratio*impulse_[i]/impulseTime_;
-            cloud.torque[i] += 0.8*ratio*angImpulse_[i]/impulseTime_;
-        }
+        // no step computed yet: the first DEM step gets the buoyancy
+        addScaled(cloud, startForce_, vectorField(cloud.size(), Zero));
     }
+    startForce_.clear();
     impulse_ = Zero;
     angImpulse_ = Zero;
     impulseTime_ = 0;
+}
+
+
+void Foam::ekijoka::immersedBoundary::addScaled
+(
+    particleCloud& cloud,
+    const vectorField& F,
+    const vectorField& T
+) const
+{
+    if (emptyDir_ < 0)
+    {
+        cloud.force += F;
+        cloud.torque += T;
+        return;
+    }
+    // 2D: the flow acts on a disk of the mesh's thickness t, LIGGGHTS moves
+    // a sphere. Scale the load by the mass ratio so that both accelerate
+    // alike: F_sphere = F_disk m_s/m_d with m_s/m_d = 4R/(3t), and
+    // T_sphere = T_disk I_s/I_d = 0.8 (m_s/m_d) T_disk (I_s = 2/5 m_s R^2,
+    // I_d = 1/2 m_d R^2). Gravity and contacts act on the sphere as usual.
+    const scalar t = mesh_.bounds().span()[emptyDir_];
+    forAll(cloud.id, i)
+    {
+        const scalar ratio = 4*cloud.radius[i]/(3*t);
+        cloud.force[i] += ratio*F[i];
+        cloud.torque[i] += 0.8*ratio*T[i];
+    }
 }
 
 

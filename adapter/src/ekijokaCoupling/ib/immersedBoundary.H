@@ -143,6 +143,7 @@ private:
         labelList ids_;                 //!< cloud ids the arrays belong to
         vectorField located_;           //!< positions the cells were found for
         scalar lastSlip_;
+        vectorField startForce_;        //!< load before the first step
 
 
     // Private member functions
@@ -165,6 +166,23 @@ private:
             vectorField& P, vectorField& L) const;
         void computeTargets(const volVectorField& U);
 
+        //- Add a load on the disks/spheres of the fluid to the cloud's
+        void addScaled
+        (
+            particleCloud& cloud,
+            const vectorField& F,
+            const vectorField& T
+        ) const;
+
+        //- New particles: the fluid inside moves with them, and the load of
+        //  their first coupling interval is the buoyancy -sum(phiS rho g V)
+        void startParticles
+        (
+            const volScalarField& rho,
+            volVectorField& U,
+            const vector& g
+        );
+
 public:
 
     immersedBoundary
@@ -186,8 +204,17 @@ public:
             return virtualMass_*referenceDensity_;
         }
 
-        //- The particles moved: find their cells, phiS and forcing cells
-        void update(const volScalarField& rho, const volVectorField& U);
+        //- The particles moved: find their cells, phiS and forcing cells.
+        //  A particle new to the run (at the start, or inserted; not on a
+        //  restart) takes its own fluid along: the cells inside it get its
+        //  rigid velocity, and its first load is the buoyancy of the fluid
+        //  at rest (the load is lagged one coupling step, see addLoads)
+        void update
+        (
+            const volScalarField& rho,
+            volVectorField& U,
+            const vector& g
+        );
 
         //- HbyA += rAU f in the forcing cells (the forcing as part of H)
         void addForcing(volVectorField& HbyA, const volScalarField& rAU) const;
