@@ -115,6 +115,14 @@ def test_virtual_mass_without_reference_density(tmp_path, foam_env):
     expect_error(c, foam_env, "immersedBoundary.referenceDensity", "missing", "referenceDensity 1000;")
 
 
+@pytest.mark.parametrize("ratio, words", [
+    (0.8, ("2D meshes only", "remove fluidRadiusRatio")),     # this mesh is 3D
+    (1.5, ("must be in (0, 1]", "1.5"))])
+def test_fluid_radius_ratio(tmp_path, foam_env, ratio, words):
+    c = case(tmp_path, dem_properties=GOOD_PROPS + f"immersedBoundary {{ fluidRadiusRatio {ratio}; }}\n")
+    expect_error(c, foam_env, "constant/demProperties", "immersedBoundary.fluidRadiusRatio", *words)
+
+
 # --- issue 6: more inputs ----------------------------------------------------------------
 
 TWO = (deck_header((0, 0, 0), (0.1, 0.1, 0.1)) + "create_atoms 1 single 0.05 0.05 0.05 units box\n"

@@ -80,7 +80,7 @@ def test_heavy_particle_hits_the_surface_at_5_m_s(tmp_path, foam_env):
 def test_head_on_collision_in_water(tmp_path, foam_env):
     hc, m = run_case("headOn", tmp_path, foam_env)
     assert_bounded(m)
-    assert case_notes("headOn", hc)["closest centres [d]"] < 1.05   # they did meet
+    assert m.pair_overlap > 0      # they did meet (the LIGGGHTS dump, every 10 DEM steps)
 
 
 def test_wall_impact_in_water(tmp_path, foam_env):
@@ -122,9 +122,9 @@ def test_neutral_particle_spin_is_resolved_at_d_h_12(sheared, tmp_path, foam_env
     assert excess_fine <= excess_coarse, (excess_coarse, excess_fine)   # falls with h
 
 
-@pytest.mark.xfail(run=False, reason="blows up at t = 0.097 s: particle spins grow first "
-                   "(README, Hard cases); run it with `ekijoka hard-cases OUT --cases bed` (3 min)")
 def test_300_grains_settle_into_a_bed_and_rest(tmp_path, foam_env):
+    """2D: the fluid sees disks of 0.7 R, so that touching grains keep a pore open
+    (fluidRadiusRatio; with the full radius the bed blew up at 0.29-0.31 s)."""
     hc, m = run_case("bed", tmp_path, foam_env)
     assert_bounded(m)
     notes = case_notes("bed", hc)

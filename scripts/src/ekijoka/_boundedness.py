@@ -155,8 +155,10 @@ class EnergyHistory:
 
 
 def energies(case_dir, grid: Grid, g, rho_water, rho_air, thickness=None,
-             ib_width=1.0) -> EnergyHistory:
-    """Energies and water volume at every write time of a BoxCase run."""
+             ib_width=1.0, radius_ratio=1.0) -> EnergyHistory:
+    """Energies and water volume at every write time of a BoxCase run. In 2D a particle
+    is the disk the fluid sees: of the mesh thickness and radius_ratio x its radius
+    (immersedBoundary.fluidRadiusRatio), the body whose motion the scaled load gives."""
     case_dir = Path(case_dir)
     C, V, n = grid.centres, grid.volume, grid.n
     g = np.asarray(g, dtype=float)
@@ -176,7 +178,7 @@ def energies(case_dir, grid: Grid, g, rho_water, rho_air, thickness=None,
             p = hist.at(t)
             if abs(float(p["time"][0]) - t) > 1e-9 * max(1.0, t):
                 raise EkijokaError(f"{csv}: no particle rows at write time {t}")
-            r = p["radius"]
+            r = p["radius"] * (radius_ratio if thickness is not None else 1.0)
             if thickness is None:
                 m, inertia = p["density"] * 4 / 3 * np.pi * r**3, 0.4
             else:

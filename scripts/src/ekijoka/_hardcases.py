@@ -91,7 +91,8 @@ class HardCase:
         grid = Grid.of(self.case)
         log = read_log(self.root / "log.interIbDemFoam")
         thickness = self.case.hi[2] - self.case.lo[2] if self.case.empty_z else None
-        e = energies(self.root, grid, self.case.g, RHO_W, RHO_A, thickness)
+        e = energies(self.root, grid, self.case.g, RHO_W, RHO_A, thickness,
+                     radius_ratio=self.info.get("fluid_radius_ratio", 1.0))
         pair = wall = 0.0
         if self.dumped:
             frames = read_dump(self.root / "DEM/frames.dump")
@@ -111,7 +112,7 @@ class HardCase:
 
 def tank(root, name, width, height, particles, level=None, end_time=0.1, write=0.005,
          delta_t=2e-4, max_delta_t=1e-3, dem_dt=1e-5, contact=CONTACT, nprocs=(1, 1, 1),
-         periodic_x=False, h=H_CELL, thick=THICK, dump_every=DUMP_EVERY, **kw) -> HardCase:
+         periodic_x=False, h=H_CELL, thick=THICK, dump_every=DUMP_EVERY, ib=IB, **kw) -> HardCase:
     """A closed 2D tank (walls in the mesh and in the deck), water below `level` (None:
     full of water) under air, the particles placed with their initial velocities."""
     hi = (width, height, thick)
@@ -131,7 +132,7 @@ def tank(root, name, width, height, particles, level=None, end_time=0.1, write=0
     deck += DECK_FOOTER + f"dump frames all custom {dump_every} DEM/frames.dump id x y z radius\n"
     cells = (round(width / h), round(height / h), 1)
     args = dict(hi=hi, cells=cells, g=G, empty_z=True, sigma=SIGMA, transport=TRANSPORT,
-                deck=deck, dem_properties='deck "DEM/in.liggghts";\n' + IB, end_time=end_time,
+                deck=deck, dem_properties='deck "DEM/in.liggghts";\n' + ib, end_time=end_time,
                 write_interval=write, write_control="adjustableRunTime", delta_t=delta_t,
                 adjust_time_step=True, extra_control=f"maxDeltaT {max_delta_t!r};",
                 decomposition=nprocs)
@@ -224,11 +225,19 @@ def shear_flow(root, rate=2.0, end_time=1.0, h=H_CELL) -> HardCase:
     return hc
 
 
-def settling_bed(root, n=300, end_time=0.5, seed=1) -> HardCase:
+def settling_bed(root, n=300, end_time=0.5, seed=1, fluid_radius_ratio=0.7) -> HardCase:
     """n sand grains (SG 2.65, d = 2 mm +- 10 %, d/h = 4 at the mean) released from a
-    loose jiggled lattice (no two closer than 1.11 d, the largest diameter 1.1 d) in a water-filled tank 20 d wide: they settle into a bed about
-    13 d deep and come to rest. Contacts: kn 1e3 N/m (a 0.2 m/s impact overlaps by 1 % of
-    d, the bed's weight by 0.05 %), damping ratio about 0.3 (they last 0.3 ms)."""
+    loose jiggled lattice (no two closer than 1.11 d, the largest diameter 1.1 d) in a
+    water-filled tank 20 d wide: they settle into a bed about 15 d deep and come to rest.
+    Contacts: kn 1e3 N/m (a 0.2 m/s impact overlaps by 1 % of d, the bed's weight by
+    0.05 %), damping ratio about 0.3 (they last 0.3 ms).
+
+    The fluid sees disks of fluid_radius_ratio x the grain radius: in 2D, disks that touch
+    close the pore between them, and the water trapped there cannot leave as the bed
+    compacts (with the full radius the forcing slip grew from 0.03 to 4 m/s in the bed's
+    corner and the run was stopped at 0.29-0.31 s, depending on the write times). 0.7
+    leaves 1.2 cells of water between touching disks; with 0.8 (0.8 cells) the bed
+    formed but its grains kept moving at 0.3 of their settling speed."""
     d = 0.002
     per_row = 16
     rng = np.random.default_rng(seed)
@@ -238,10 +247,11 @@ def settling_bed(root, n=300, end_time=0.5, seed=1) -> HardCase:
         ps.append(Particle(float((col + 0.5) * 1.25 * d + rng.uniform(-0.07, 0.07) * d),
                            (1.5 + 1.25 * row) * d, sg=2.65, d=float(d * rng.uniform(0.9, 1.1))))
     contact = dict(kn=1.0e3, kt=2.5e2, gamman=0.05, gammat=0.025, friction=0.3)
+    ib = IB.replace("{", "{ fluidRadiusRatio %r;" % fluid_radius_ratio, 1)
     hc = tank(root, f"{n} grains settling into a bed", 20 * d, 30 * d, ps, end_time=end_time,
               write=0.01, delta_t=1e-3, max_delta_t=2e-3, contact=contact, h=d / 4, thick=1.5 * d,
-              dump_every=100)
-    hc.info.update(d=d)
+              dump_every=100, ib=ib)
+    hc.info.update(d=d, fluid_radius_ratio=fluid_radius_ratio)
     return hc
 
 

@@ -26,6 +26,7 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
     h_(0),
     virtualMass_(0),
     referenceDensity_(0),
+    radiusRatio_(1),
     emptyDir_(-1),
     f_
     (
@@ -66,7 +67,7 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
     (
         d,
         {"force", "forcingBand", "probeDistance", "solidWidth", "virtualMass",
-         "referenceDensity"},
+         "referenceDensity", "fluidRadiusRatio"},
         dictFile
     );
     const word method = readOptional<word>(d, "force", "momentumExchange", dictFile);
@@ -88,6 +89,16 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
         referenceDensity_ = readRequired<scalar>
         (
             d, "referenceDensity", dictFile, "referenceDensity 1000;"
+        );
+    }
+    radiusRatio_ = readOptional<scalar>(d, "fluidRadiusRatio", 1.0, dictFile);
+    if (radiusRatio_ <= 0 || radiusRatio_ > 1)
+    {
+        inputError
+        (
+            dictFile, "immersedBoundary.fluidRadiusRatio",
+            "must be in (0, 1], not " + Foam::name(radiusRatio_),
+            "set fluidRadiusRatio 1; (0.8 keeps the pores of a 2D bed open)"
         );
     }
     if (probe_ <= band_)
@@ -117,6 +128,16 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
     {
         h_ = Foam::cbrt(meanV);
     }
+    if (emptyDir_ < 0 && radiusRatio_ != 1)
+    {
+        inputError
+        (
+            dictFile, "immersedBoundary.fluidRadiusRatio",
+            "is for 2D meshes only (this mesh is 3D, where the pores between "
+            "touching spheres stay open)",
+            "remove fluidRadiusRatio (or set it to 1)"
+        );
+    }
 
     Info<< "ekijoka: immersed boundary: force " << method
         << ", forcing band " << band_ << ", probe " << probe_
@@ -124,7 +145,18 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
         << ", virtual mass " << virtualMass_ << " x " << referenceDensity_
         << " kg/m^3"
         << (emptyDir_ >= 0 ? ", 2D: particles are disks of the mesh thickness" : "")
+        << (radiusRatio_ != 1 ? ", fluid radius " + Foam::name(radiusRatio_) + " R" : "")
         << endl;
+    if (emptyDir_ >= 0 && radiusRatio_ == 1 && cloud_.size())
+    {
+        // touching disks of radius cR leave a gap of 2(1 - c)R: a cell of
+        // water between them takes c <= 1 - h/d
+        const scalar c = 1 - h_/(2*gMin(cloud_.radius));
+        Info<< "ekijoka: note: 2D disks that touch close the pore between them; "
+            << "a dense bed needs immersedBoundary.fluidRadiusRatio "
+            << Foam::name(max(c, 0.0)).c_str() << " or less (a cell of water "
+            << "between touching disks)" << endl;
+    }
 }
 
 
@@ -188,7 +220,7 @@ void Foam::ekijoka::immersedBoundary::locateCells()
     forAll(cloud_.id, p)
     {
         const point& xp = cloud_.position[p];
-        const scalar R = cloud_.radius[p];
+        const scalar R = fluidRadius(p);
         const vector half(R + reach, R + reach, R + reach);
         treeBoundBox bb(xp - half, xp + half);
         if (emptyDir_ >= 0)
@@ -220,13 +252,13 @@ void Foam::ekijoka::immersedBoundary::locateCells()
     scalarField centre(cloud_.size());
     forAll(centre, p)
     {
-        centre[p] = rampCentre(cloud_.radius[p]);
+        centre[p] = rampCentre(fluidRadius(p));
     }
     for (const label c : cells_)
     {
         const scalar d = dist_[c];
         const label k = nearest_[c];
-        phiS_[c] = solidFraction(d, cloud_.radius[k], centre[k]);
+        phiS_[c] = solidFraction(d, fluidRadius(k), centre[k]);
         if (d < band_*h_)
         {
             forcing_.append(c);
@@ -452,7 +484,7 @@ void Foam::ekijoka::immersedBoundary::computeTargets(const volVectorField& U)
             continue;
         }
         const vector n = r/mag(r);
-        const vector us = vp + (w ^ (cloud_.radius[p]*n));
+        const vector us = vp + (w ^ (fluidRadius(p)*n));
         // Probe on another rank: its answer (averaged if the point is on a
         // processor face); outside the mesh: the surface velocity
         vector uProbe = us;
@@ -597,9 +629,10 @@ void Foam::ekijoka::immersedBoundary::addScaled
     const scalar t = mesh_.bounds().span()[emptyDir_];
     forAll(cloud.id, i)
     {
-        const scalar ratio = 4*cloud.radius[i]/(3*t);
+        const scalar c2 = sqr(radiusRatio_);
+        const scalar ratio = 4*cloud.radius[i]/(3*t*c2);
         cloud.force[i] += ratio*F[i];
-        cloud.torque[i] += 0.8*ratio*T[i];
+        cloud.torque[i] += 0.8*ratio*T[i]/c2;
     }
 }
 

@@ -42,6 +42,16 @@ Description
     so that the sphere accelerates as the disk would; a neutrally buoyant
     disk stays neutrally buoyant. Contacts are those of the spheres.
 
+    Disks that touch close the pore between them: in a dense 2D bed the
+    water is trapped, and the forcing of the compacting bed fights the
+    incompressibility (a 300-grain bed blew up). fluidRadiusRatio c < 1 lets
+    the fluid see disks of radius c R (the reduced hydraulic radius of 2D
+    DEM-fluid studies of porous media), the load scaled by the mass ratio of
+    the sphere to that disk, 4R/(3 c^2 t) (torque: 0.8/c^2 of that). Touching
+    disks then keep a gap of 2(1 - c)R: c <= 1 - h/d leaves a cell of water
+    (at d/h = 4, 0.75: the bed came to rest with 0.7 and kept stirring at
+    0.3 of its settling speed with 0.8).
+
 Usage
     In constant/demProperties:
     \verbatim
@@ -68,6 +78,7 @@ Usage
     was within 5 % of the experiment. The interior cells are all forced, so
     the body stays closed however thin the band.
     | solidWidth    | half-width of phiS [cells]            | 1       |
+    | fluidRadiusRatio | 2D only: the disk's radius / R     | 1       |
     | virtualMass   | C_V of the virtual-mass stabilisation | 0       |
     | referenceDensity | fluid density for C_V [kg/m^3]     | (required with virtualMass) |
 
@@ -114,6 +125,7 @@ private:
         scalar h_;                      //!< cell size [m]
         scalar virtualMass_;            //!< C_V of the stabilisation
         scalar referenceDensity_;       //!< rho_f of the stabilisation
+        scalar radiusRatio_;            //!< radius the fluid sees / DEM radius
         label emptyDir_;                //!< -1 in 3D
 
         volVectorField f_;              //!< forcing density [N/m^3]
@@ -149,6 +161,12 @@ private:
     // Private member functions
 
         vector relative(const vector& r) const;
+
+        //- The radius of particle p as the fluid sees it
+        scalar fluidRadius(const label p) const
+        {
+            return radiusRatio_*cloud_.radius[p];
+        }
 
         //- Radius at which phiS = 1/2, so that phiS holds the particle volume
         scalar rampCentre(const scalar R) const;
