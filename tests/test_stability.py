@@ -132,6 +132,18 @@ def test_300_grains_settle_into_a_bed_and_rest(tmp_path, foam_env):
     assert notes["max speed at end [m/s]"] < 0.05 * notes["peak mean speed [m/s]"]
 
 
+def test_close_packed_block_sinks_whole(tmp_path, foam_env):
+    """The seed's 315-particle block close-packed (0.1 cell apart), 2D with
+    fluidRadiusRatio 0.7 (with the full radius it was stopped at 0.28 s, the water at
+    81 m/s), 0.3 s: bounded, and the block sinks as one body, its particles' vertical
+    speeds spread by under a third of their mean."""
+    hc, m = run_case("packedBlock", tmp_path, foam_env)
+    assert_bounded(m)
+    notes = case_notes("packedBlock", hc)
+    assert notes["mean vy at end [m/s]"] < -0.2
+    assert notes["spread of vy at end [m/s]"] < -notes["mean vy at end [m/s]"] / 3
+
+
 def test_particle_crossing_a_processor_boundary(tmp_path, foam_env):
     hc, m = run_case("processorCrossing", tmp_path, foam_env)
     assert hc.nprocs == 2

@@ -34,7 +34,9 @@ def drag_case(root, re=10.0, res=6, end_time=None, nprocs=1):
     nu = U_IN * D / re
     end_time = end_time or 15 * D / U_IN        # 15 convective times
     dt = 0.4 * h / U_IN
-    deck = (deck_header((0, 0, 0), (LENGTH, WIDTH, WIDTH), dt=dt / 10, gravity=(0, 0, -1), g=0.0)
+    # the held sphere touches nothing: contacts soft enough for the DEM step guard
+    deck = (deck_header((0, 0, 0), (LENGTH, WIDTH, WIDTH), dt=dt / 10, gravity=(0, 0, -1), g=0.0,
+                        kn=10.0, kt=2.5, gamman=0.01, gammat=0.005)
             + f"create_atoms 1 single {X_SPHERE} {WIDTH / 2} {WIDTH / 2} units box\n"
               f"set atom 1 diameter {D} density 2500\n"
               "fix cfd all couple/cfd couple_every 1 mpi\nfix cfd2 all couple/cfd/force transfer_density yes\n")

@@ -137,7 +137,7 @@ def tank(root, name, width, height, particles, level=None, end_time=0.1, write=0
                 adjust_time_step=True, extra_control=f"maxDeltaT {max_delta_t!r};",
                 decomposition=nprocs)
     if level is not None:
-        args["water_box"] = ((-1.0, -1.0, -1.0), (1.0, level, 1.0))
+        args["water_box"] = ((-1.0, -1.0, -1.0), (width + 1.0, level, thick + 1.0))
     args.update(kw)
     case = BoxCase(root, **args).write()
     return HardCase(name, case, walls=walls, periodic={0: width} if periodic_x else {},
@@ -255,6 +255,31 @@ def settling_bed(root, n=300, end_time=0.5, seed=1, fluid_radius_ratio=0.7) -> H
     return hc
 
 
+def packed_block(root, end_time=0.3, fluid_radius_ratio=0.7) -> HardCase:
+    """The seed's block of 315 particles (d = 40 mm, SG 2.0; 18 rows of alternately 18 and
+    17) close-packed: 0.1 cell apart (spacing 1.025 d), released at rest 0.12 m under the
+    surface of a 2 m x 2 m tank with water 1.8 m deep, h = 10 mm (d/h = 4), the contacts
+    of liggghts-inputs/particleBlock. With the full radius each row is an impermeable
+    plate to the fluid, whose added mass the explicit load cannot carry: the forcing slip
+    grows from 0.04 m/s at 0.2 s to 31 m/s and the run is stopped at 0.28 s (the water at
+    81 m/s; with the case's half-cell band at 0.10 s). With fluidRadiusRatio 0.7 the water
+    passes between the disks and the block sinks whole."""
+    d, W = 0.04, 2.0
+    a = 1.025 * d
+    ps = []
+    for row in range(18):
+        n = 18 if row % 2 == 0 else 17
+        ps += [Particle(W / 2 + (i - (n - 1) / 2) * a, 1.68 - row * a, d=d) for i in range(n)]
+    contact = dict(kn=5.0e5, kt=1.25e5, gamman=45.0, gammat=22.5, friction=0.5)
+    ib = IB.replace("{", "{ fluidRadiusRatio %r;" % fluid_radius_ratio, 1)
+    hc = tank(root, "close-packed block", W, W, ps, level=1.8, end_time=end_time, write=0.01,
+              delta_t=1e-3, max_delta_t=2e-3, dem_dt=2e-5, contact=contact, h=0.01,
+              thick=0.05, dump_every=50, ib=ib,
+              pressure_solver="solver GAMG; smoother DIC; tolerance 1e-8; relTol 0;")
+    hc.info.update(fluid_radius_ratio=fluid_radius_ratio)
+    return hc
+
+
 def processor_crossing(root, speed=1.0, end_time=0.08, nprocs=2) -> HardCase:
     """A particle of SG 2.0 thrown across the processor boundary x = W/2 of a tank of
     water decomposed in two along x (DEM decomposed by LIGGGHTS on its own)."""
@@ -282,6 +307,7 @@ CASES = {
     "wallHit": wall_hit,
     "shear": shear_flow,
     "bed": settling_bed,
+    "packedBlock": packed_block,
     "processorCrossing": processor_crossing,
     "floatAtWall": float_at_wall,
 }
@@ -314,6 +340,12 @@ def case_notes(name, hc: HardCase) -> dict:
         return {"peak mean speed [m/s]": float(max(speeds)),
                 "max speed at end [m/s]": float(np.hypot(end["vx"], end["vy"]).max()),
                 "bed top [d]": float((end["y"] + end["radius"]).max() / info["d"])}
+    if name == "packedBlock":
+        end = hist.at(hist.times[-1])
+        return {"mean vy at end [m/s]": float(end["vy"].mean()),
+                "spread of vy at end [m/s]": float(end["vy"].std()),
+                "max speed [m/s]": float(max(np.hypot(hist.at(s)["vx"], hist.at(s)["vy"]).max()
+                                             for s in hist.times))}
     if name == "processorCrossing":
         return {"past the boundary at end [d]": float((x[-1] - info["boundary"]) / D)}
     if name == "floatAtWall":

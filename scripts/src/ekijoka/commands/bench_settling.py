@@ -117,7 +117,8 @@ def run(args):
         ax.loglog([r["wall_s"] for r in sel], [max(r["error"], 1e-4) for r in sel], "o-", label=test)
         for r in sel:
             ax.annotate(r["resolution"], (r["wall_s"], max(r["error"], 1e-4)), fontsize=7)
-    ax.set(xlabel="wall time [s]", ylabel="error", title="accuracy against cost (2 cores)")
+    ax.set(xlabel="wall time [s]", ylabel="error",
+           title=f"accuracy against cost ({args.np} MPI rank{'s' if args.np > 1 else ''})")
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(out / "accuracy_cost.png", dpi=120)
