@@ -105,6 +105,16 @@ def test_particle_courant_number_adapts_with_adjust_time_step(tmp_path, foam_env
     assert float(first.group(1)) == pytest.approx(1e-3, rel=1e-9)
 
 
+def test_disk_the_fluid_sees_too_small_is_refused(tmp_path, foam_env):
+    """2D, d/h = 4 but fluidRadiusRatio 0.5: the fluid's disk is 2 cells across < 2.31."""
+    from ekijoka._hardcases import IB, Particle, tank
+    hc = tank(tmp_path / "disk", "small disk", 0.1, 0.1, [Particle(0.05, 0.05)], end_time=2e-3,
+              ib=IB.replace("{", "{ fluidRadiusRatio 0.5;", 1))
+    line = single_error(run_solver(hc.root, foam_env, check=False))
+    assert "diameter:" in line and "is 2 cells across as the fluid sees it" in line
+    assert "at least 2.31" in line and "fluidRadiusRatio 0.5" in line
+
+
 def test_particle_too_small_for_the_immersed_boundary_is_refused(tmp_path, foam_env):
     """d/h = 2 < 2.52: no cell would be fully inside the particle."""
     c = ib_case(tmp_path / "small", delta_t=1e-3, d=0.02, speed=0.0)

@@ -257,18 +257,23 @@ void Foam::ekijoka::demCoupling::checkStability(const Time& runTime) const
         const scalar w = ib.getOrDefault<scalar>("solidWidth", 1);
         const bool twoD = mesh_.nGeometricD() == 2;
         const scalar dhMin = (twoD ? 2.31 : 2.52)*w;
-        const scalar dh = 2*min(cloud_.radius)/cellSize_;
+        // the fluid sees fluidRadiusRatio x the radius (2D beds)
+        const scalar c = ib.getOrDefault<scalar>("fluidRadiusRatio", 1);
+        const scalar dh = 2*c*min(cloud_.radius)/cellSize_;
         if (dh < dhMin)
         {
             inputError
             (
                 deckName_, "diameter",
-                "the smallest particle is " + num(dh) + " cells across (h = "
-              + num(cellSize_) + " m); the immersed boundary needs at least "
+                "the smallest particle is " + num(dh) + " cells across"
+              + (c != 1 ? " as the fluid sees it (fluidRadiusRatio " + num(c) + ")" : "")
+              + " (h = " + num(cellSize_) + " m); the immersed boundary needs at least "
               + num(dhMin) + " (no cell would be fully solid with solidWidth "
               + num(w) + ")",
-                "refine the mesh to h <= " + num(2*min(cloud_.radius)/dhMin)
-              + " m, or use larger particles, or run without immersedBoundary"
+                "refine the mesh to h <= " + num(2*c*min(cloud_.radius)/dhMin)
+              + " m, or use larger particles"
+              + (c != 1 ? ", or a larger fluidRadiusRatio" : "")
+              + ", or run without immersedBoundary"
             );
         }
         Info<< "ekijoka: smallest particle: d/h = " << dh;
