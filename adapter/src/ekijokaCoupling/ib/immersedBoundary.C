@@ -392,7 +392,8 @@ void Foam::ekijoka::immersedBoundary::startParticles
     // of that impulse the inner momentum does not weigh in (the forced
     // cells where phiS < 1) would kick the particle: a sphere placed at rest
     // in a shear flow spun at 0.3 rate/2 after one step, a disk spinning in
-    // water at rest lost 60 % of its spin.
+    // water at rest lost 60 % of its spin (37 % with this: the forced band
+    // outside the surface is still set in motion at once).
     const vectorField& C = mesh_.C();
     for (const label c : cells_)
     {
