@@ -179,3 +179,20 @@ def test_blow_up_stops_the_run_and_virtual_mass_prevents_it(tmp_path, foam_env):
     assert math.hypot(*v) < bound
     ok = light_particle(tmp_path / "stable", virtual_mass=True)
     run_solver(ok.root, foam_env)
+
+
+@pytest.mark.parametrize("dt, noted", [(2e-3, False), (4e-3, True)])
+def test_viscous_number_of_the_forcing_is_noted(tmp_path, foam_env, dt, noted):
+    """ten Cate E1 (nu 3.8e-4 m^2/s) at d/h = 6: nu dt/h^2 = 0.12 passes, 0.24 is noted
+    with the step that keeps it at 0.1 (at 0.24 the sphere settles 5 % slow)."""
+    from pathlib import Path
+    from ekijoka._settling import tencate_case
+    c = tencate_case(Path(tmp_path / "e1"), case="E1", res=6, end_time=dt, dt=dt)
+    proc = run_solver(Path(c.root), foam_env)
+    note = re.search(r"ekijoka: note: the viscous number nu deltaT/h\^2 is (\S+) .*deltaT (\S+) s keeps", proc.stdout)
+    assert bool(note) == noted, proc.stdout[-3000:]
+    if noted:
+        h = 0.015 / 6
+        nu = float(re.search(r"\(nu (\S+) m\^2/s\)", proc.stdout).group(1))
+        assert float(note.group(1)) == pytest.approx(nu * dt / h**2, rel=1e-3)
+        assert float(note.group(2)) == pytest.approx(0.1 * h**2 / nu, rel=1e-3)

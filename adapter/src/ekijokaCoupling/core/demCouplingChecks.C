@@ -7,6 +7,7 @@
 #include "fvc.H"
 #include "SortableList.H"
 #include "constants.H"
+#include "IOdictionary.H"
 #include <cmath>
 
 using Foam::constant::mathematical::pi;
@@ -244,6 +245,34 @@ void Foam::ekijoka::demCoupling::checkStability(const Time& runTime) const
         Info<< "ekijoka: note: the coupling interval " << dtCoupling
             << " s is longer than a contact (" << tContact << " s): the fluid's "
             << "load is held constant through a collision" << endl;
+    }
+
+    // 5. Viscous number of the IB forcing (IB only; noted, not refused). The
+    // forcing of a step answers the flow of the step before, so the fluid the
+    // viscous term drags along in one step (nu dt/h^2 cells deep) is lagged:
+    // ten Cate E1 (nu 3.8e-4 m^2/s) at d/h 6 settled the same at nu dt/h^2
+    // 0.07 and 0.12, 5 % slower at 0.24 (and so at d/h 8 with its dt).
+    if (cellSize_ > 0 && mesh_.foundObject<IOdictionary>("transportProperties"))
+    {
+        const dictionary& tp =
+            mesh_.lookupObject<IOdictionary>("transportProperties");
+        // the first phase of a two-phase mixture (the liquid), or the fluid
+        const wordList phases(tp.getOrDefault<wordList>("phases", wordList()));
+        const dictionary& fluid =
+            phases.size() && tp.isDict(phases[0]) ? tp.subDict(phases[0]) : tp;
+        if (fluid.found("nu"))
+        {
+            const scalar nu = dimensionedScalar("nu", dimViscosity, fluid).value();
+            const scalar Vn = nu*dt/sqr(cellSize_);
+            if (Vn > 0.15)
+            {
+                Info<< "ekijoka: note: the viscous number nu deltaT/h^2 is " << Vn
+                    << " (nu " << nu << " m^2/s): above about 0.15 the lagged "
+                    << "forcing drags extra fluid along (a settling sphere 5 % "
+                    << "slow at 0.24); deltaT " << 0.1*sqr(cellSize_)/nu
+                    << " s keeps it at 0.1" << endl;
+            }
+        }
     }
 
     // 4. Particle size against the cell size (IB only). The solid fraction
