@@ -54,12 +54,27 @@ def tencate_reference(case: str, what: str) -> np.ndarray:
     return data[np.argsort(data[:, 0])]
 
 
-def tencate_case(root, case="E2", res=6, end_time=0.5, dt=2e-3, write=0.02, nprocs=1, ib="",
+DT = 2e-3                   # CFD step of the settling runs [s], unless viscosity limits it
+VISCOUS_NUMBER = 0.125      # largest nu dt/h^2 (see tencate_dt)
+
+
+def tencate_dt(case: str, res: float) -> float:
+    """The CFD step: DT, or less where nu DT/h^2 would exceed VISCOUS_NUMBER (the IB's
+    lagged forcing drags extra fluid along above about 0.15: E1 at d/h 6 settled 5 % slow
+    at 0.24), rounded down to the DEM step of 1e-4 s. Only E1 at d/h 8 is limited."""
+    h = D_P / res
+    dt = min(DT, VISCOUS_NUMBER * h**2 / tencate_fluid(case)["nu"])
+    return max(1, int(dt / 1e-4 + 1e-9)) * 1e-4 if dt < DT else DT
+
+
+def tencate_case(root, case="E2", res=6, end_time=0.5, dt=None, write=0.02, nprocs=1, ib="",
                  shift=0.0, decomposition=None):
     """A BoxCase of ten Cate's experiment at d_p/h = res; shift moves the sphere off the
     box axis by shift * h in x and y (to test how the grid alignment matters);
-    decomposition (nx, ny, nz) defaults to nprocs slabs along z (the fall)."""
+    decomposition (nx, ny, nz) defaults to nprocs slabs along z (the fall); dt defaults
+    to tencate_dt."""
     fluid = tencate_fluid(case)
+    dt = dt or tencate_dt(case, res)
     h = D_P / res
     cells = (round(BOX[0] / h), round(BOX[1] / h), round(BOX[2] / h))
     deck = (deck_header((0, 0, 0), BOX, dt=1e-4)
@@ -136,6 +151,9 @@ def run_tencate(root, case="E2", res=6, end_time=0.5, nprocs=1, env=None, reuse=
     root = Path(root)
     stamp = root / "wall_time"
     setup = f"{case} {res!r} {end_time!r} {nprocs} {sorted(kw.items())!r}"
+    dt = kw.get("dt") or tencate_dt(case, res)
+    if dt != DT:
+        setup += f" dt {dt!r}"      # (runs at DT keep their stamps)
     if not (reuse and stamp.is_file() and stamp.read_text().split("\n", 1)[-1] == setup):
         c = tencate_case(root, case, res, end_time, nprocs=nprocs, **kw)
         start = time.perf_counter()
