@@ -55,13 +55,15 @@ def tencate_reference(case: str, what: str) -> np.ndarray:
 
 
 DT = 2e-3                   # CFD step of the settling runs [s], unless viscosity limits it
-VISCOUS_NUMBER = 0.125      # largest nu dt/h^2 (see tencate_dt)
+VISCOUS_NUMBER = 0.0625     # largest nu dt/h^2 (see tencate_dt)
 
 
 def tencate_dt(case: str, res: float) -> float:
-    """The CFD step: DT, or less where nu DT/h^2 would exceed VISCOUS_NUMBER (the IB's
-    lagged forcing drags extra fluid along above about 0.15: E1 at d/h 6 settled 5 % slow
-    at 0.24), rounded down to the DEM step of 1e-4 s. Only E1 at d/h 8 is limited."""
+    """The CFD step: DT, or less where nu DT/h^2 would exceed VISCOUS_NUMBER, rounded down
+    to the DEM step of 1e-4 s. The IB's forcing answers the flow of the step before, and
+    the fluid the viscous term drags along in a step is nu dt/h^2 cells deep: E1 at d/h 6
+    settled 5 % slow at 0.24, E2 at d/h 8 7.1 % slow at 0.125 and 3.7 % at 0.062. Limited:
+    E1 at d/h 6 and 8, E2 at d/h 6 and 8, E3 at d/h 8."""
     h = D_P / res
     dt = min(DT, VISCOUS_NUMBER * h**2 / tencate_fluid(case)["nu"])
     return max(1, int(dt / 1e-4 + 1e-9)) * 1e-4 if dt < DT else DT
