@@ -123,6 +123,22 @@ def test_fluid_radius_ratio(tmp_path, foam_env, ratio, words):
     expect_error(c, foam_env, "constant/demProperties", "immersedBoundary.fluidRadiusRatio", *words)
 
 
+def test_solid_viscosity_without_solid_mixture(tmp_path, foam_env):
+    c = case(tmp_path, dem_properties=GOOD_PROPS + "immersedBoundary { solidViscosity 1e-3; }\n")
+    expect_error(c, foam_env, "constant/demProperties", "immersedBoundary.solidViscosity",
+                 "only with solidMixture on", "add solidMixture on;")
+
+
+def test_solid_mixture_in_a_single_phase_fluid(tmp_path, foam_env):
+    c = case(tmp_path, single_phase=True, cells=(28, 28, 28),
+             dem_properties=GOOD_PROPS + "immersedBoundary { solidMixture on; }\n")
+    proc = run_solver(c.root, foam_env, solver="pimpleIbDemFoam", check=False)
+    assert proc.returncode != 0
+    (line,) = error_lines(proc)
+    for w in ("constant/demProperties", "immersedBoundary.solidMixture", "one density", "; fix: "):
+        assert w in line, line
+
+
 # --- issue 6: more inputs ----------------------------------------------------------------
 
 TWO = (deck_header((0, 0, 0), (0.1, 0.1, 0.1)) + "create_atoms 1 single 0.05 0.05 0.05 units box\n"

@@ -11,13 +11,14 @@ from foamcase import BoxCase, deck_header, run_solver
 RHO_W = 1000.0
 
 
-def resting_sphere_case(root, force="momentumExchange", cells=16, decomposition=(1, 1, 2)):
-    """A sphere (d = 20 mm, d/h = 4 on 16^3 cells) held still (no integrator) in the
-    middle of a closed box of water at rest."""
+def resting_sphere_case(root, force="momentumExchange", cells=16, decomposition=(1, 1, 2), ib=""):
+    """A sphere (d = 20 mm, d/h = 4 on 16^3 cells, density 2500) held still (no
+    integrator) in the middle of a closed box of water at rest; ib: more
+    immersedBoundary entries."""
     deck = (deck_header((0, 0, 0), (0.08, 0.08, 0.08)) +
             "create_atoms 1 single 0.04 0.04 0.04 units box\nset atom 1 diameter 0.02 density 2500\n"
             "fix cfd all couple/cfd couple_every 1 mpi\nfix cfd2 all couple/cfd/force transfer_density yes\n")
-    props = f'deck "DEM/in.liggghts";\nimmersedBoundary {{ force {force}; }}\n'
+    props = f'deck "DEM/in.liggghts";\nimmersedBoundary {{ force {force}; {ib} }}\n'
     return BoxCase(root, hi=(0.08,) * 3, cells=(cells,) * 3, deck=deck, dem_properties=props,
                    end_time=0.05, write_interval=0.05, delta_t=1e-3,
                    decomposition=decomposition).write()
@@ -28,9 +29,13 @@ def resting_loads(case):
     return np.c_[tr["fx"], tr["fy"], tr["fz"]][-1], np.c_[tr["tx"], tr["ty"], tr["tz"]][-1]
 
 
+@pytest.mark.parametrize("ib", ["", "solidMixture on;"])
 @pytest.mark.parametrize("force", ["momentumExchange", "surfaceTraction"])
-def test_resting_sphere_feels_its_buoyancy(tmp_path, foam_env, force):
-    case = resting_sphere_case(tmp_path / "rest", force)
+def test_resting_sphere_feels_its_buoyancy(tmp_path, foam_env, force, ib):
+    """Also with the seed's three-phase field (solidMixture): the sphere (2.5 times as
+    dense as the water) is in the pressure step's density but its weight is LIGGGHTS's;
+    with its weight on the grid too the water ran through it at 19 mm/s."""
+    case = resting_sphere_case(tmp_path / "rest", force, ib=ib)
     run_solver(case.root, foam_env)
     F, T = resting_loads(case)
     buoyancy = RHO_W * np.pi / 6 * 0.02**3 * 9.81

@@ -4,7 +4,9 @@
 //  pressure, gravity and surface-tension terms the smoothed density; with
 //  PIMPLE momentumAdvection explicit the convection is the explicit step of
 //  explicitMomentumAdvection.H instead of fvm::div(rhoPhi, U); with a
-//  vofAdvection method the continuity-error term is added. With all off (default), it is interFoam's UEqn.H.
+//  vofAdvection method the continuity-error term is added; with the IB's
+//  solidMixture the viscous term takes the solid's viscosity too. With all
+//  off (default), it is interFoam's UEqn.H.
 
     #include "densitySmoothing.H"
 
@@ -42,21 +44,23 @@
     MRF.correctBoundaryVelocity(U);
 
     tmp<fvVectorMatrix> tViscous;
-    if (densitySmoothing == 0)
+    if (densitySmoothing == 0 && !ib.solidMixture())
     {
         tViscous = turbulence->divDevRhoReff(rho, U);
     }
     else
     {
-        // mu of the smoothed alpha, plus the turbulent part (rho nut) if any;
-        // named as interFoam's term so that fvSchemes entries still apply
-        const volScalarField muEffP
+        // mu of the smoothed alpha (and of the particles' solid, with
+        // solidMixture), plus the turbulent part (rho nut) if any; named as
+        // interFoam's term so that fvSchemes entries still apply
+        volScalarField muEffP
         (
             "(rho*nuEff)",
             alphaP*rho1*mixture.nuModel1().nu()
           + (scalar(1) - alphaP)*rho2*mixture.nuModel2().nu()
-          + rho*turbulence->nut()
         );
+        ib.mixSolidViscosity(muEffP);
+        muEffP += rho*turbulence->nut();
         tViscous =
         (
           - fvc::div(muEffP*dev2(T(fvc::grad(U))))
@@ -98,7 +102,7 @@
             (
                 (
                     mixture.surfaceTensionForce()
-                  - ghf*fvc::snGrad(rhoP)
+                  - ghf*fvc::snGrad(rhoG)
                   - fvc::snGrad(p_rgh)
                 ) * mesh.magSf()
             )

@@ -10,9 +10,19 @@
 //  so N passes spread a sharp step over a 10-90 % thickness of
 //  2.56 sqrt(N/(2D)) cells (1.3 sqrt(N) in 2D, 1.0 sqrt(N) in 3D).
 //
-//  Defines: densitySmoothing (passes), rhoP (the pressure density) and
-//  rhoRatio = rho/rhoP (1 when off), which scales 1/A in pEqn.H so that the
-//  pressure, gravity and surface-tension accelerations are divided by rhoP.
+//  With immersedBoundary { solidMixture on; } the particles' solid density
+//  function enters rhoP too (the seed's three-phase field; the IB remembers
+//  rhoP/rho for the load), and their viscosity the viscous term's mu (UEqn.H).
+//  The solid's weight stays LIGGGHTS's (m g): the gravity terms take rhoG,
+//  rhoP without the solid. (With the solid's weight on the grid the forcing
+//  must hold a heavy body inside the fluid, and what the cell-centred forcing
+//  does not hold at the faces leaks as a flux through the particle: 19 mm/s
+//  of spurious current at a resting sphere of density 2500, d/h 4.)
+//
+//  Defines: densitySmoothing (passes), rhoP (the pressure density), rhoG
+//  (the gravity density) and rhoRatio = rho/rhoP (1 when off), which scales
+//  1/A in pEqn.H so that the pressure, gravity and surface-tension
+//  accelerations are divided by rhoP.
 
 const label densitySmoothing =
     pimple.dict().getOrDefault<label>("densitySmoothing", 0);
@@ -39,4 +49,6 @@ if (densitySmoothing == 0)
 {
     rhoP = rho;   // bit for bit interFoam's rho when off
 }
+const volScalarField rhoG("rhoG", rhoP);
+ib.mixSolidDensity(rho, rhoP);
 const volScalarField rhoRatio("rhoRatio", rho/rhoP);

@@ -3,7 +3,8 @@
 //  velocity correction the forcing is corrected toward the no-slip target.
 //  The pressure, gravity and surface-tension terms divide by rhoP, the
 //  density of densitySmoothing.H (rho unless PIMPLE densitySmoothing is on):
-//  their 1/A is rAUp = rAU rho/rhoP, while HbyA keeps the sharp rAU.
+//  their 1/A is rAUp = rAU rho/rhoP, while HbyA keeps the sharp rAU; the
+//  weight is that of rhoG, rhoP without the particles' solid.
 {
     if (correctPhi)
     {
@@ -37,7 +38,7 @@
     (
         (
             mixture.surfaceTensionForce()
-          - ghf*fvc::snGrad(rhoP)
+          - ghf*fvc::snGrad(rhoG)
         )*rAUf*mesh.magSf()
     );
 
@@ -78,7 +79,7 @@
     // Make the fluxes relative to the mesh motion
     fvc::makeRelative(phi, U);
 
-    p == p_rgh + rhoP*gh;
+    p == p_rgh + rhoG*gh;
 
     if (p_rgh.needReference())
     {
@@ -88,7 +89,7 @@
             p.dimensions(),
             pRefValue - getRefCellValue(p, pRefCell)
         );
-        p_rgh = p - rhoP*gh;
+        p_rgh = p - rhoG*gh;
     }
 
     if (!correctPhi)

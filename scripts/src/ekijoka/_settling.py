@@ -70,11 +70,11 @@ def tencate_dt(case: str, res: float) -> float:
 
 
 def tencate_case(root, case="E2", res=6, end_time=0.5, dt=None, write=0.02, nprocs=1, ib="",
-                 shift=0.0, decomposition=None):
+                 shift=0.0, decomposition=None, virtual_mass=1.5):
     """A BoxCase of ten Cate's experiment at d_p/h = res; shift moves the sphere off the
     box axis by shift * h in x and y (to test how the grid alignment matters);
     decomposition (nx, ny, nz) defaults to nprocs slabs along z (the fall); dt defaults
-    to tencate_dt."""
+    to tencate_dt; virtual_mass is the IB's C_V (0: off)."""
     fluid = tencate_fluid(case)
     dt = dt or tencate_dt(case, res)
     h = D_P / res
@@ -84,8 +84,8 @@ def tencate_case(root, case="E2", res=6, end_time=0.5, dt=None, write=0.02, npro
               "primitive type 1 zplane 0.0 absolute_damping on\n"
             + f"create_atoms 1 single {0.05 + shift * h!r} {0.05 + shift * h!r} {Z0} units box\n"
               f"set atom 1 diameter {D_P} density {RHO_P}\n" + DECK_FOOTER)
-    props = ('deck "DEM/in.liggghts";\nimmersedBoundary { virtualMass 1.5; referenceDensity %r; %s }\n'
-             % (fluid["rho"], ib))
+    props = ('deck "DEM/in.liggghts";\nimmersedBoundary { virtualMass %r; referenceDensity %r; %s }\n'
+             % (virtual_mass, fluid["rho"], ib))
     transport = (f"water {{ transportModel Newtonian; nu {fluid['nu']!r}; rho {fluid['rho']!r}; }}\n"
                  "air { transportModel Newtonian; nu 1.48e-05; rho 1; }")
     return BoxCase(root, hi=BOX, cells=cells, deck=deck, dem_properties=props, end_time=end_time,

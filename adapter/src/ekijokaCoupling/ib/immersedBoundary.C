@@ -27,6 +27,8 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
     virtualMass_(0),
     referenceDensity_(0),
     radiusRatio_(1),
+    solidMixture_(false),
+    solidViscosity_(-1),
     emptyDir_(-1),
     f_
     (
@@ -67,7 +69,7 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
     (
         d,
         {"force", "forcingBand", "probeDistance", "solidWidth", "virtualMass",
-         "referenceDensity", "fluidRadiusRatio"},
+         "referenceDensity", "fluidRadiusRatio", "solidMixture", "solidViscosity"},
         dictFile
     );
     const word method = readOptional<word>(d, "force", "momentumExchange", dictFile);
@@ -82,7 +84,19 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
     }
     band_ = readOptional<scalar>(d, "forcingBand", 0.25, dictFile);
     probe_ = readOptional<scalar>(d, "probeDistance", 1.0, dictFile);
+    solidMixture_ = readOptional<Switch>(d, "solidMixture", Switch(false), dictFile);
     width_ = readOptional<scalar>(d, "solidWidth", 1.0, dictFile);
+    solidViscosity_ = readOptional<scalar>(d, "solidViscosity", -1.0, dictFile);
+    if (d.found("solidViscosity") && (!solidMixture_ || solidViscosity_ < 0))
+    {
+        inputError
+        (
+            dictFile, "immersedBoundary.solidViscosity",
+            solidMixture_ ? "must not be negative" : "is used only with solidMixture on",
+            solidMixture_ ? "give mu_s in Pa s, e.g. solidViscosity 1e-3;"
+                          : "add solidMixture on; or remove solidViscosity"
+        );
+    }
     virtualMass_ = readOptional<scalar>(d, "virtualMass", 0.0, dictFile);
     if (virtualMass_ > 0)
     {
@@ -146,6 +160,7 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
         << " kg/m^3"
         << (emptyDir_ >= 0 ? ", 2D: particles are disks of the mesh thickness" : "")
         << (radiusRatio_ != 1 ? ", fluid radius " + Foam::name(radiusRatio_) + " R" : "")
+        << (solidMixture_ ? ", phiS in rho and mu (solidMixture)" : "")
         << endl;
     if (emptyDir_ >= 0 && radiusRatio_ == 1 && cloud_.size())
     {
@@ -344,7 +359,7 @@ void Foam::ekijoka::immersedBoundary::innerMomentum
     for (const label c : cells_)
     {
         const label p = nearest_[c];
-        const vector m = phiS_[c]*rho[c]*U[c]*V[c];
+        const vector m = innerDensity(c, rho)*U[c]*V[c];
         P[p] += m;
         L[p] += relative(C[c] - cloud_.position[p]) ^ m;
     }
@@ -414,6 +429,35 @@ void Foam::ekijoka::immersedBoundary::startParticles
     {
         startForce_[nearest_[c]] -= phiS_[c]*rho[c]*V[c]*g;
     }
+}
+
+
+void Foam::ekijoka::immersedBoundary::mixSolidDensity
+(
+    const volScalarField& rho,
+    volScalarField& rhoP
+)
+{
+    if (!solidMixture_) return;
+    mixRatio_.setSize(cells_.size());
+    forAll(cells_, i)
+    {
+        const label c = cells_[i];
+        rhoP[c] += phiS_[c]*(cloud_.density[nearest_[c]] - rhoP[c]);
+        mixRatio_[i] = rhoP[c]/rho[c];
+    }
+    rhoP.correctBoundaryConditions();
+}
+
+
+void Foam::ekijoka::immersedBoundary::mixSolidViscosity(volScalarField& mu) const
+{
+    if (!solidMixture_ || solidViscosity_ < 0) return;
+    for (const label c : cells_)
+    {
+        mu[c] += phiS_[c]*(solidViscosity_ - mu[c]);
+    }
+    mu.correctBoundaryConditions();
 }
 
 
@@ -552,11 +596,16 @@ void Foam::ekijoka::immersedBoundary::computeLoads
     {
         vectorField P, L;
         innerMomentum(rho, U, P, L);
-        for (const label c : cells_)
+        forAll(cells_, i)
         {
+            const label c = cells_[i];
             const label k = nearest_[c];
             const vector r = relative(C[c] - cloud_.position[k]);
-            const vector fc = -f_[c]*V[c] - phiS_[c]*rho[c]*V[c]*g;
+            // with solidMixture the pressure step accelerates a mixture of
+            // density rhoP = mixRatio rho: the forcing acts on it as mixRatio f
+            const scalar ratio =
+                solidMixture_ && mixRatio_.size() == cells_.size() ? mixRatio_[i] : 1;
+            const vector fc = -ratio*f_[c]*V[c] - phiS_[c]*rho[c]*V[c]*g;
             F[k] += fc;
             T[k] += r ^ fc;
         }

@@ -42,6 +42,26 @@ Description
     so that the sphere accelerates as the disk would; a neutrally buoyant
     disk stays neutrally buoyant. Contacts are those of the spheres.
 
+    The seed's three-phase field (solidMixture on): phiS also enters the
+    density and viscosity of the pressure, gravity and viscous terms,
+        rho = phiS rho_p + (1 - phiS) rho_fluid,
+        mu  = phiS mu_s  + (1 - phiS) mu_fluid,
+    the solid then weighs on the grid, and every cell with phiS > 0 must be
+    forced (an unforced cell of the ramp would carry part of the particle's
+    weight into the fluid as a density current): solidWidth defaults to the
+    forcing band and may not exceed it. The solid's weight is not put on the
+    grid (LIGGGHTS applies m g; see densitySmoothing.H): the mixture's rho is
+    its inertia in the pressure step. That step accelerates a mixture of
+    density rho, so the force density the forcing applies to it is
+    (rho/rho_fluid) f, and the momentum-exchange load counts the solid's own
+    mass phiS rho_p in the inner momentum:
+        F = -sum (rho/rho_fluid) f V + d/dt sum phiS rho_p u V
+            - sum phiS rho_fluid g V.
+    The particle's own m a then cancels between the first two terms: the
+    particle accelerates as the solid of the mixture did in the fluid step
+    (a fictitious-domain coupling, Sharma & Patankar 2005), with no lagged
+    added mass to feed back.
+
     Disks that touch close the pore between them: in a dense 2D bed the
     water is trapped, and the forcing of the compacting bed fights the
     incompressibility (a 300-grain bed blew up). fluidRadiusRatio c < 1 lets
@@ -61,6 +81,8 @@ Usage
         forcingBand     0.25;   // forcing cells reach d < band (cells)
         probeDistance   1;      // l, from the surface (cells)
         solidWidth      1;      // w of phiS on each side (cells)
+        solidMixture    off;    // on: phiS enters rho and mu (the seed)
+        solidViscosity  1e-3;   // mu_s [Pa s] (default: the fluid's)
         virtualMass     1.5;    // C_V (optional; 0 = off)
         referenceDensity 1000;  // rho_f for C_V (required with virtualMass)
     }
@@ -77,7 +99,9 @@ Usage
     sphere settled 13 % slow at 0.2 s); half a cell with the probe at one cell
     was within 5 % of the experiment. The interior cells are all forced, so
     the body stays closed however thin the band.
-    | solidWidth    | half-width of phiS [cells]            | 1       |
+    | solidWidth    | half-width of phiS [cells]            | 1 (solidMixture: forcingBand) |
+    | solidMixture  | phiS enters rho and mu                | off     |
+    | solidViscosity | mu_s of the mixture [Pa s]           | the fluid's |
     | fluidRadiusRatio | 2D only: the disk's radius / R     | 1       |
     | virtualMass   | C_V of the virtual-mass stabilisation | 0       |
     | referenceDensity | fluid density for C_V [kg/m^3]     | (required with virtualMass) |
@@ -126,6 +150,8 @@ private:
         scalar virtualMass_;            //!< C_V of the stabilisation
         scalar referenceDensity_;       //!< rho_f of the stabilisation
         scalar radiusRatio_;            //!< radius the fluid sees / DEM radius
+        bool solidMixture_;             //!< phiS enters rho and mu
+        scalar solidViscosity_;         //!< mu_s [Pa s] (< 0: the fluid's)
         label emptyDir_;                //!< -1 in 3D
 
         volVectorField f_;              //!< forcing density [N/m^3]
@@ -134,6 +160,7 @@ private:
 
         // Near-particle cells of this rank
         DynamicList<label> cells_;      //!< cells within reach of a particle
+        scalarField mixRatio_;          //!< per cells_: rho/rho_fluid (solidMixture)
         labelList nearest_;             //!< per mesh cell: particle, or -1
         scalarField dist_;              //!< per mesh cell: signed distance
         DynamicList<label> forcing_;    //!< cells with d < band
@@ -166,6 +193,13 @@ private:
         scalar fluidRadius(const label p) const
         {
             return radiusRatio_*cloud_.radius[p];
+        }
+
+        //- The inner momentum's mass per volume in cell c: the fluid inside
+        //  the particle, or with solidMixture the solid phiS rho_p
+        scalar innerDensity(const label c, const volScalarField& rho) const
+        {
+            return phiS_[c]*(solidMixture_ ? cloud_.density[nearest_[c]] : rho[c]);
         }
 
         //- Radius at which phiS = 1/2, so that phiS holds the particle volume
@@ -233,6 +267,16 @@ public:
             volVectorField& U,
             const vector& g
         );
+
+        //- solidMixture: phiS enters the density and viscosity
+        bool solidMixture() const { return solidMixture_; }
+
+        //- solidMixture: rhoP += phiS (rho_p - rhoP); remembers rhoP/rho
+        //  for the load (call after every update of rhoP)
+        void mixSolidDensity(const volScalarField& rho, volScalarField& rhoP);
+
+        //- solidMixture: mu += phiS (mu_s - mu)
+        void mixSolidViscosity(volScalarField& mu) const;
 
         //- HbyA += rAU f in the forcing cells (the forcing as part of H)
         void addForcing(volVectorField& HbyA, const volScalarField& rAU) const;
