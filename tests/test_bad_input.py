@@ -129,9 +129,16 @@ def test_solid_viscosity_without_solid_mixture(tmp_path, foam_env):
                  "only with solidMixture on", "add solidMixture on;")
 
 
+def test_solid_mixture_without_virtual_mass(tmp_path, foam_env):
+    c = case(tmp_path, dem_properties=GOOD_PROPS + "immersedBoundary { solidMixture on; }\n")
+    expect_error(c, foam_env, "constant/demProperties", "immersedBoundary.solidMixture",
+                 "virtual-mass", "add virtualMass 1.5;")
+
+
 def test_solid_mixture_in_a_single_phase_fluid(tmp_path, foam_env):
     c = case(tmp_path, single_phase=True, cells=(28, 28, 28),
-             dem_properties=GOOD_PROPS + "immersedBoundary { solidMixture on; }\n")
+             dem_properties=GOOD_PROPS + "immersedBoundary { solidMixture on; virtualMass 1.5; "
+                                         "referenceDensity 1000; }\n")
     proc = run_solver(c.root, foam_env, solver="pimpleIbDemFoam", check=False)
     assert proc.returncode != 0
     (line,) = error_lines(proc)

@@ -29,7 +29,7 @@ def resting_loads(case):
     return np.c_[tr["fx"], tr["fy"], tr["fz"]][-1], np.c_[tr["tx"], tr["ty"], tr["tz"]][-1]
 
 
-@pytest.mark.parametrize("ib", ["", "solidMixture on;"])
+@pytest.mark.parametrize("ib", ["", "solidMixture on; virtualMass 1.5; referenceDensity 1000;"])
 @pytest.mark.parametrize("force", ["momentumExchange", "surfaceTraction"])
 def test_resting_sphere_feels_its_buoyancy(tmp_path, foam_env, force, ib):
     """Also with the seed's three-phase field (solidMixture): the sphere (2.5 times as

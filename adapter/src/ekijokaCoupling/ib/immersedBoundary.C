@@ -105,6 +105,18 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
             d, "referenceDensity", dictFile, "referenceDensity 1000;"
         );
     }
+    if (solidMixture_ && virtualMass_ <= 0)
+    {
+        // measured: the ten Cate E2 sphere at d/h 4 without it, its load
+        // grew steadily to 3.4 times its weight and the run was stopped at 0.26 s
+        inputError
+        (
+            dictFile, "immersedBoundary.solidMixture",
+            "needs the virtual-mass stabilisation (without it the load of a "
+            "moving particle drifts away)",
+            "add virtualMass 1.5; referenceDensity <fluid density>;"
+        );
+    }
     radiusRatio_ = readOptional<scalar>(d, "fluidRadiusRatio", 1.0, dictFile);
     if (radiusRatio_ <= 0 || radiusRatio_ > 1)
     {

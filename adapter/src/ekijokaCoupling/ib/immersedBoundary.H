@@ -43,24 +43,22 @@ Description
     disk stays neutrally buoyant. Contacts are those of the spheres.
 
     The seed's three-phase field (solidMixture on): phiS also enters the
-    density and viscosity of the pressure, gravity and viscous terms,
+    density of the pressure step and the viscosity,
         rho = phiS rho_p + (1 - phiS) rho_fluid,
-        mu  = phiS mu_s  + (1 - phiS) mu_fluid,
-    the solid then weighs on the grid, and every cell with phiS > 0 must be
-    forced (an unforced cell of the ramp would carry part of the particle's
-    weight into the fluid as a density current): solidWidth defaults to the
-    forcing band and may not exceed it. The solid's weight is not put on the
-    grid (LIGGGHTS applies m g; see densitySmoothing.H): the mixture's rho is
-    its inertia in the pressure step. That step accelerates a mixture of
-    density rho, so the force density the forcing applies to it is
-    (rho/rho_fluid) f, and the momentum-exchange load counts the solid's own
-    mass phiS rho_p in the inner momentum:
+        mu  = phiS mu_s  + (1 - phiS) mu_fluid   (mu_s: solidViscosity),
+    so the pressure accelerates the solid with its own inertia. Its weight
+    is not put on the grid (LIGGGHTS applies m g; see densitySmoothing.H).
+    The force density the forcing applies to the mixture is (rho/rho_fluid) f
+    and the inner momentum is the solid's:
         F = -sum (rho/rho_fluid) f V + d/dt sum phiS rho_p u V
-            - sum phiS rho_fluid g V.
-    The particle's own m a then cancels between the first two terms: the
-    particle accelerates as the solid of the mixture did in the fluid step
-    (a fictitious-domain coupling, Sharma & Patankar 2005), with no lagged
-    added mass to feed back.
+            - sum phiS rho_fluid g V,
+    in which the particle's own m a cancels between the first two terms.
+    Measured on the ten Cate E2 sphere against the default: -8.0 % (the
+    default -2.6 %) in terminal speed at d/h 4 over 0.5 s, -5.3 % (-1.1 %)
+    at d/h 6 over 0.8 s: the ramp outside the surface puts solid inertia
+    into cells that move with the fluid. Without virtual
+    mass the load drifted (to 3.4 times the weight in 0.26 s), so it is
+    required. Off by default.
 
     Disks that touch close the pore between them: in a dense 2D bed the
     water is trapped, and the forcing of the compacting bed fights the
@@ -99,7 +97,7 @@ Usage
     sphere settled 13 % slow at 0.2 s); half a cell with the probe at one cell
     was within 5 % of the experiment. The interior cells are all forced, so
     the body stays closed however thin the band.
-    | solidWidth    | half-width of phiS [cells]            | 1 (solidMixture: forcingBand) |
+    | solidWidth    | half-width of phiS [cells]            | 1       |
     | solidMixture  | phiS enters rho and mu                | off     |
     | solidViscosity | mu_s of the mixture [Pa s]           | the fluid's |
     | fluidRadiusRatio | 2D only: the disk's radius / R     | 1       |
