@@ -69,6 +69,13 @@ def tencate_dt(case: str, res: float) -> float:
     return max(1, int(dt / 1e-4 + 1e-9)) * 1e-4 if dt < DT else DT
 
 
+def tencate_arrival(case: str, gap=1.0) -> float:
+    """The time the experiment's sphere reaches a gap of `gap` d_p to the bottom [s]."""
+    ref = tencate_reference(case, "gap")
+    i = np.nonzero(ref[:, 1] < gap)[0][0]
+    return float(np.interp(gap, ref[i - 1:i + 1, 1][::-1], ref[i - 1:i + 1, 0][::-1]))
+
+
 def tencate_case(root, case="E2", res=6, end_time=0.5, dt=None, write=0.02, nprocs=1, ib="",
                  shift=0.0, decomposition=None, virtual_mass=1.5):
     """A BoxCase of ten Cate's experiment at d_p/h = res; shift moves the sphere off the
@@ -130,13 +137,10 @@ class SettlingResult:
     def gap_time_error(self, gap=1.0):
         """Relative error of the time at which the gap to the bottom falls to `gap` d_p
         (the approach to the bottom), or nan if the run stopped before it."""
-        ref = tencate_reference(self.case, "gap")
         t_sim = self.arrival_time(gap)
-        below = np.nonzero(ref[:, 1] < gap)[0]
-        if np.isnan(t_sim) or not below.size:
+        if np.isnan(t_sim):
             return np.nan
-        i = below[0]
-        t_exp = np.interp(gap, ref[i - 1:i + 1, 1][::-1], ref[i - 1:i + 1, 0][::-1])
+        t_exp = tencate_arrival(self.case, gap)
         return float((t_sim - t_exp) / t_exp)
 
     def arrival_time(self, gap=0.1):

@@ -13,7 +13,8 @@ from pathlib import Path
 import numpy as np
 
 from .._cases import repo_root
-from .._settling import D_P, FLOAT, floating_case, immersion_history, run_tencate, tencate_fluid, tencate_reference
+from .._settling import (D_P, FLOAT, floating_case, immersion_history, run_tencate, tencate_arrival,
+                         tencate_fluid, tencate_reference)
 from .._boxcase import run_solver
 
 
@@ -23,6 +24,9 @@ def add_parser(sub):
     p.add_argument("--cases", nargs="+", default=["E2"], help="ten Cate cases (default E2)")
     p.add_argument("--res", nargs="+", type=float, default=[4, 6, 8], help="d_p/h (default 4 6 8)")
     p.add_argument("--end-time", type=float, default=0.6, help="settling time simulated [s]")
+    p.add_argument("--to-bottom", action="store_true",
+                   help="run each case until 1.2 times the experiment's time to a gap of 1 d "
+                        "(at least --end-time), so that the arrival time is compared")
     p.add_argument("--float-res", nargs="*", type=int, default=[12, 18, 24],
                    help="cells across the floating-sphere box (default 12 18 24; none to skip)")
     p.add_argument("--force", nargs="+", default=["momentumExchange"],
@@ -52,7 +56,10 @@ def run(args):
     rows, results = [], []
     for case, res, force in itertools.product(args.cases, args.res, args.force):
         tag = "" if force == "momentumExchange" else f" ({force})"
-        r = run_tencate(out / f"tenCate_{case}_res{res:g}_{force}", case, res, args.end_time,
+        end_time = args.end_time
+        if args.to_bottom:
+            end_time = max(end_time, round(1.2 * tencate_arrival(case), 1))
+        r = run_tencate(out / f"tenCate_{case}_res{res:g}_{force}", case, res, end_time,
                         nprocs=args.np, env=env, ib=f"force {force}; {args.ib}", reuse=args.reuse, timeout=None)
         r.case_label = case + tag
         results.append(r)
@@ -87,13 +94,14 @@ def run(args):
     print("\n".join(lines))
 
     if results:
+        t_max = max(r.t.max() for r in results)
         fig, ax = plt.subplots(figsize=(6, 4))
         for case in args.cases:
             ref = tencate_reference(case, "velocity")
             ax.plot(ref[:, 0], -ref[:, 1], "k.", ms=4, label=f"{case} experiment")
         for r in results:
             ax.plot(r.t, -r.vz, label=f"{r.case_label} d/h={r.res:g}")
-        ax.set(xlabel="t [s]", ylabel="settling velocity [m/s]", xlim=(0, args.end_time),
+        ax.set(xlabel="t [s]", ylabel="settling velocity [m/s]", xlim=(0, t_max),
                title="ten Cate et al. (2002) settling sphere")
         ax.legend(fontsize=8)
         fig.tight_layout()
@@ -105,7 +113,7 @@ def run(args):
             ax.plot(ref[:, 0], ref[:, 1], "k.", ms=4, label=f"{case} experiment")
         for r in results:
             ax.plot(r.t, (r.z - D_P / 2) / D_P, label=f"{r.case_label} d/h={r.res:g}")
-        ax.set(xlabel="t [s]", ylabel="gap to the bottom / d_p", xlim=(0, args.end_time),
+        ax.set(xlabel="t [s]", ylabel="gap to the bottom / d_p", xlim=(0, t_max),
                title="ten Cate et al. (2002) settling sphere")
         ax.legend(fontsize=8)
         fig.tight_layout()
