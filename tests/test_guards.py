@@ -181,10 +181,10 @@ def test_blow_up_stops_the_run_and_virtual_mass_prevents_it(tmp_path, foam_env):
     run_solver(ok.root, foam_env)
 
 
-@pytest.mark.parametrize("dt, noted", [(2e-3, False), (4e-3, True)])
+@pytest.mark.parametrize("dt, noted", [(1e-3, False), (2e-3, True)])
 def test_viscous_number_of_the_forcing_is_noted(tmp_path, foam_env, dt, noted):
-    """ten Cate E1 (nu 3.8e-4 m^2/s) at d/h = 6: nu dt/h^2 = 0.12 passes, 0.24 is noted
-    with the step that keeps it at 0.1 (at 0.24 the sphere settles 5 % slow)."""
+    """ten Cate E1 (nu 3.8e-4 m^2/s) at d/h = 6: nu dt/h^2 = 0.06 passes, 0.12 is noted
+    with the step that keeps it at 1/16 (E2 at d/h 8 settled 7 % slow at 0.125)."""
     from pathlib import Path
     from ekijoka._settling import tencate_case
     c = tencate_case(Path(tmp_path / "e1"), case="E1", res=6, end_time=dt, dt=dt)
@@ -195,4 +195,4 @@ def test_viscous_number_of_the_forcing_is_noted(tmp_path, foam_env, dt, noted):
         h = 0.015 / 6
         nu = float(re.search(r"\(nu (\S+) m\^2/s\)", proc.stdout).group(1))
         assert float(note.group(1)) == pytest.approx(nu * dt / h**2, rel=1e-3)
-        assert float(note.group(2)) == pytest.approx(0.1 * h**2 / nu, rel=1e-3)
+        assert float(note.group(2)) == pytest.approx(0.0625 * h**2 / nu, rel=1e-3)

@@ -249,9 +249,10 @@ void Foam::ekijoka::demCoupling::checkStability(const Time& runTime) const
 
     // 5. Viscous number of the IB forcing (IB only; noted, not refused). The
     // forcing of a step answers the flow of the step before, so the fluid the
-    // viscous term drags along in one step (nu dt/h^2 cells deep) is lagged:
-    // ten Cate E1 (nu 3.8e-4 m^2/s) at d/h 6 settled the same at nu dt/h^2
-    // 0.07 and 0.12, 5 % slower at 0.24 (and so at d/h 8 with its dt).
+    // viscous term drags along in one step (nu dt/h^2 cells deep) is lagged.
+    // ten Cate terminal speeds: E2 at d/h 8 7.1 % slow at 0.125, 3.7 % at
+    // 0.062; E1 at d/h 6 5 % slow at 0.24, 1.2 % at 0.12, +0.1 % at 0.06.
+    // The benchmarks keep it at 1/16.
     if (cellSize_ > 0 && mesh_.foundObject<IOdictionary>("transportProperties"))
     {
         const dictionary& tp =
@@ -264,13 +265,13 @@ void Foam::ekijoka::demCoupling::checkStability(const Time& runTime) const
         {
             const scalar nu = dimensionedScalar("nu", dimViscosity, fluid).value();
             const scalar Vn = nu*dt/sqr(cellSize_);
-            if (Vn > 0.15)
+            if (Vn > 0.07)
             {
                 Info<< "ekijoka: note: the viscous number nu deltaT/h^2 is " << Vn
-                    << " (nu " << nu << " m^2/s): above about 0.15 the lagged "
-                    << "forcing drags extra fluid along (a settling sphere 5 % "
-                    << "slow at 0.24); deltaT " << 0.1*sqr(cellSize_)/nu
-                    << " s keeps it at 0.1" << endl;
+                    << " (nu " << nu << " m^2/s): above about 0.07 the lagged "
+                    << "forcing drags extra fluid along (a settling sphere 7 % "
+                    << "slow at 0.125); deltaT " << 0.0625*sqr(cellSize_)/nu
+                    << " s keeps it at 1/16" << endl;
             }
         }
     }
