@@ -53,10 +53,10 @@ Description
         F = -sum (rho/rho_fluid) f V + d/dt sum phiS rho_p u V
             - sum phiS rho_fluid g V,
     in which the particle's own m a cancels between the first two terms.
-    Measured on the ten Cate E2 sphere against the default: -8.0 % (the
-    default -2.6 %) in terminal speed at d/h 4 over 0.5 s, -5.3 % (-1.1 %)
-    at d/h 6 over 0.8 s: the ramp outside the surface puts solid inertia
-    into cells that move with the fluid. Without virtual
+    Measured on the ten Cate E2 sphere over 0.8 s against the default:
+    -7.1 % (the default -3.2 %) in terminal speed at d/h 4, -5.3 % (-1.1 %)
+    at d/h 6: the ramp outside the surface puts solid inertia into cells
+    that move with the fluid. Without virtual
     mass the load drifted (to 3.4 times the weight in 0.26 s), so it is
     required. Off by default.
 
