@@ -95,27 +95,32 @@ def run(args):
 
     if results:
         t_max = max(r.t.max() for r in results)
-        fig, ax = plt.subplots(figsize=(6, 4))
+        # one colour per case (experiment dots and runs), one line style per resolution
+        colour = {c: f"C{i}" for i, c in enumerate(args.cases)}
+        style = {res: ["-", "--", ":", "-."][i % 4] for i, res in enumerate(args.res)}
+        fig, ax = plt.subplots(figsize=(7.5, 4.5))
         for case in args.cases:
             ref = tencate_reference(case, "velocity")
-            ax.plot(ref[:, 0], -ref[:, 1], "k.", ms=4, label=f"{case} experiment")
+            ax.plot(ref[:, 0], -ref[:, 1], ".", ms=4, color=colour[case], label=f"{case} experiment")
         for r in results:
-            ax.plot(r.t, -r.vz, label=f"{r.case_label} d/h={r.res:g}")
+            ax.plot(r.t, -r.vz, style[r.res], color=colour[r.case], lw=1.2,
+                    label=f"{r.case_label} d/h={r.res:g}")
         ax.set(xlabel="t [s]", ylabel="settling velocity [m/s]", xlim=(0, t_max),
                title="ten Cate et al. (2002) settling sphere")
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
         fig.tight_layout()
         fig.savefig(out / "settling_velocity.png", dpi=120)
         plt.close(fig)
-        fig, ax = plt.subplots(figsize=(6, 4))
+        fig, ax = plt.subplots(figsize=(7.5, 4.5))
         for case in args.cases:
             ref = tencate_reference(case, "gap")
-            ax.plot(ref[:, 0], ref[:, 1], "k.", ms=4, label=f"{case} experiment")
+            ax.plot(ref[:, 0], ref[:, 1], ".", ms=4, color=colour[case], label=f"{case} experiment")
         for r in results:
-            ax.plot(r.t, (r.z - D_P / 2) / D_P, label=f"{r.case_label} d/h={r.res:g}")
+            ax.plot(r.t, (r.z - D_P / 2) / D_P, style[r.res], color=colour[r.case], lw=1.2,
+                    label=f"{r.case_label} d/h={r.res:g}")
         ax.set(xlabel="t [s]", ylabel="gap to the bottom / d_p", xlim=(0, t_max),
                title="ten Cate et al. (2002) settling sphere")
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
         fig.tight_layout()
         fig.savefig(out / "settling_gap.png", dpi=120)
         plt.close(fig)
