@@ -52,13 +52,14 @@ Description
     and the inner momentum is the solid's:
         F = -sum (rho/rho_fluid) f V + d/dt sum phiS rho_p u V
             - sum phiS rho_fluid g V,
-    in which the particle's own m a cancels between the first two terms.
+    in which the particle's own m a cancels between the first two terms
+    (on paper: the forced cells' fluid and the unforced ramp are left out).
     Measured on the ten Cate E2 sphere over 0.8 s against the default:
     -7.1 % (the default -3.2 %) in terminal speed at d/h 4, -5.3 % (-1.1 %)
     at d/h 6: the ramp outside the surface puts solid inertia into cells
-    that move with the fluid. Without virtual
-    mass the load drifted (to 3.4 times the weight in 0.26 s), so it is
-    required. Off by default.
+    that move with the fluid. Without virtual mass the load grew (to 3.4
+    times the weight in 0.26 s; cause not found), so it is required. Off by
+    default.
 
     Disks that touch close the pore between them: in a dense 2D bed the
     water is trapped, and the forcing of the compacting bed fights the
