@@ -49,6 +49,12 @@ if (densitySmoothing == 0)
 {
     rhoP = rho;   // bit for bit interFoam's rho when off
 }
-const volScalarField rhoG("rhoG", rhoP);
+// rhoG is rhoP itself unless the solid mixes in (no copy per iteration then)
+tmp<volScalarField> tRhoG(rhoP);
+if (ib.solidMixture())
+{
+    tRhoG = tmp<volScalarField>::New("rhoG", rhoP);
+}
+const volScalarField& rhoG = tRhoG();
 ib.mixSolidDensity(rho, rhoP);
 const volScalarField rhoRatio("rhoRatio", rho/rhoP);
