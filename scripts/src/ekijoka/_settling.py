@@ -3,6 +3,7 @@ sphere, built as BoxCase runs of interIbDemFoam, with their error measures.
 
 Reference data: ../shared/reference/tenCate2002_*.csv (see the README there)."""
 import csv
+import os
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,9 +23,11 @@ GAMG = "solver GAMG; smoother DIC; tolerance 1e-7; relTol 0.01;"
 
 
 def reference_dir() -> Path:
-    d = repo_root().parent / "shared" / "reference"
+    """../shared/reference beside the checkout, or $EKIJOKA_REFERENCE."""
+    d = Path(os.environ.get("EKIJOKA_REFERENCE") or repo_root().parent / "shared" / "reference")
     if not d.is_dir():
-        raise EkijokaError(f"{d}: reference data not found (it sits beside the checkout)")
+        raise EkijokaError(f"{d}: reference data not found; fix: put the project's shared/ folder "
+                           "beside the checkout, or set EKIJOKA_REFERENCE to its reference folder")
     return d
 
 
