@@ -1,0 +1,77 @@
+"""ekijoka bench-cost OUTDIR: the coupled solver's time per step, part by part, against the
+number of particles, and against stock interFoam on the same mesh (issue 16).
+
+For each N (--n, default 35 315 3000 10000) a 2D block of N particles of 40 mm at d/h 4
+(openfoam-cases/particleBlock scaled up: the same solid fraction of the block, the same
+cell size, the tank grown with the block; N = 315 is particleBlock's own tank and block)
+and, with --3d (the default), one 3D block (--n3d spheres, default 216, in a cubic tank).
+Each case runs interIbDemFoam, then /usr/bin/interFoam on the same case without
+particles, for --warmup + --steps fixed steps of 1 ms; only the last --steps are
+measured. Writes
+
+  OUTDIR/cost.csv   one row per case: the case (particles, block, solid fraction, d/h,
+                    tank, cells, ranks), the mean wall time per step of each part the
+                    solver prints (fluid_s, DEM_s, exchange_s, IB_s, and guards_s,
+                    output_s, ... when it prints them), parts_sum_s, other_s (the step's
+                    wall time not in a part), coupled_s and stock_s (wall time per step,
+                    from the arrival of the ExecutionTime lines), coupled_cpu_s and
+                    stock_cpu_s (from ExecutionTime itself: the master's CPU time),
+                    ratio = coupled_s / stock_s (ratio_cpu likewise), microseconds per
+                    particle-step (extra over stock, and in all), DEM per particle and
+                    DEM step, IB per particle and per forcing cell, IB cells near and
+                    forcing, bytes sent and received per coupling step, peak memory
+                    [MB] of the largest rank (peak_source: the solver's line or
+                    ru_maxrss) and stock's, and each run's wall time;
+  OUTDIR/cost.md    the table printed at the end;
+  OUTDIR/cost.png   time per step of each part against N, and the ratio to stock.
+A value the solver does not print is nan. The cases stay in OUTDIR/<2d|3d>_n<N>/
+{coupled,stock}; --reuse reads the runs already finished there with the same set-up."""
+import time
+from pathlib import Path
+
+from .._cost import DT, WARMUP, markdown_table, plot, run_benchmark, write_csv
+from .._errors import EkijokaError
+from .bench_settling import foam_env
+
+
+def add_parser(sub):
+    p = sub.add_parser("bench-cost", help="time per step of each part against N, and against stock interFoam")
+    p.add_argument("outdir")
+    p.add_argument("--n", nargs="*", type=int, default=[35, 315, 3000, 10000],
+                   help="particles of the 2D cases (default 35 315 3000 10000; the block is the "
+                        "nearest square-ish one: 3000 gives 2998; none: only the 3D case)")
+    p.add_argument("--steps", type=int, default=None,
+                   help="measured steps per case (default 20 for 2D cases under 1,000 particles, else 10)")
+    p.add_argument("--warmup", type=int, default=WARMUP, help=f"steps before the measured ones (default {WARMUP})")
+    p.add_argument("--dt", type=float, default=DT, help=f"fixed CFD step [s] (default {DT:g}: 50 DEM steps)")
+    p.add_argument("-np", "--np", type=int, default=1, help="MPI ranks for both solvers (default 1)")
+    p.add_argument("--3d", dest="three_d", action="store_true", default=True,
+                   help="also the 3D case (default)")
+    p.add_argument("--no-3d", dest="three_d", action="store_false", help="only the 2D cases")
+    p.add_argument("--n3d", type=int, default=216, help="spheres of the 3D case (default 216: 6 x 6 x 6)")
+    p.add_argument("--reuse", action="store_true", help="read runs already finished in OUTDIR")
+
+
+def run(args):
+    if any(n < 2 for n in args.n) or args.n3d < 2:
+        raise EkijokaError("--n and --n3d: 2 particles or more")
+    if args.steps is not None and args.steps < 1:
+        raise EkijokaError(f"--steps {args.steps}: at least 1")
+    if args.warmup < 1:
+        raise EkijokaError(f"--warmup {args.warmup}: at least 1 (the first step includes the start-up)")
+    if args.np < 1:
+        raise EkijokaError(f"-np {args.np}: at least 1")
+    if args.dt <= 0:
+        raise EkijokaError(f"--dt {args.dt}: must be positive")
+    if not args.n and not args.three_d:
+        raise EkijokaError("no case: give --n N ... or --3d")
+    out = Path(args.outdir)
+    start = time.perf_counter()
+    rows = run_benchmark(out, args.n, args.steps, args.warmup, args.np, args.three_d, args.n3d,
+                         args.reuse, foam_env(), args.dt)
+    write_csv(rows, out / "cost.csv")
+    table = markdown_table(rows)
+    (out / "cost.md").write_text(table)
+    plot(rows, out / "cost.png")
+    print(table, end="")
+    print(f"ekijoka: wrote {out}/cost.csv, cost.md, cost.png ({time.perf_counter() - start:.0f} s)")
