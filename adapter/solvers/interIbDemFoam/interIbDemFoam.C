@@ -114,9 +114,15 @@ int main(int argc, char *argv[])
             Info<< "ekijoka: IB slip " << ib.slip() << " m/s" << endl;
         }
 
-        coupling.checkStep();   // a broken step stops here, unwritten
-        runTime.write();
-        coupling.write(runTime);
+        {
+            ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::guards);
+            coupling.checkStep();   // a broken step stops here, unwritten
+        }
+        {
+            ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::output);
+            runTime.write();
+            coupling.write(runTime);
+        }
 
         runTime.printExecutionTime(Info);
         coupling.endStep();

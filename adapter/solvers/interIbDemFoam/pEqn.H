@@ -18,7 +18,10 @@
     const volScalarField rAUp("rAUp", rhoRatio*rAU());
     surfaceScalarField rAUf("rAUf", fvc::interpolate(rAUp, "interpolate(rAU)"));
     volVectorField HbyA(constrainHbyA(rAU()*UEqn.H(), U, p_rgh));
-    ib.addForcing(HbyA, rAU());
+    {
+        ekijoka::stepTimes::scope tIb(coupling.times(), ekijoka::stepTimes::ib);
+        ib.addForcing(HbyA, rAU());
+    }
     surfaceScalarField phiHbyA
     (
         "phiHbyA",
@@ -67,7 +70,10 @@
             U = HbyA + rAUp*fvc::reconstruct((phig - p_rghEqn.flux())/rAUf);
             U.correctBoundaryConditions();
             fvOptions.correct(U);
-            ib.correct(U, rAU(), pimple.finalInnerIter());
+            {
+                ekijoka::stepTimes::scope tIb(coupling.times(), ekijoka::stepTimes::ib);
+                ib.correct(U, rAU(), pimple.finalInnerIter());
+            }
         }
     }
 

@@ -8,6 +8,7 @@ volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
 tmp<volScalarField> ibRAU;
 if (ib.active())
 {
+    ekijoka::stepTimes::scope tIb(coupling.times(), ekijoka::stepTimes::ib);
     ibRAU = rAU/rhoIb();
     ib.addForcing(HbyA, ibRAU());
 }
@@ -73,6 +74,7 @@ U.correctBoundaryConditions();
 fvOptions.correct(U);
 if (ib.active())
 {
+    ekijoka::stepTimes::scope tIb(coupling.times(), ekijoka::stepTimes::ib);
     ib.correct(U, ibRAU(), pimple.finalInnerIter());
 }
 

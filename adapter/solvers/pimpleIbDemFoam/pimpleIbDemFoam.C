@@ -97,9 +97,15 @@ int main(int argc, char *argv[])
             #include "ibLoads.H"
         }
 
-        coupling.checkStep();   // a broken step stops here, unwritten
-        runTime.write();
-        coupling.write(runTime);
+        {
+            ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::guards);
+            coupling.checkStep();   // a broken step stops here, unwritten
+        }
+        {
+            ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::output);
+            runTime.write();
+            coupling.write(runTime);
+        }
 
         runTime.printExecutionTime(Info);
         coupling.endStep();

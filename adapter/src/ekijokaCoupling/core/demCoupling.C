@@ -3,6 +3,7 @@
 #include "deckFile.H"
 #include "IOdictionary.H"
 #include "boundBox.H"
+#include "cellLocator.H"
 #include <cmath>
 #include <sstream>
 
@@ -185,13 +186,15 @@ void Foam::ekijoka::demCoupling::locate(const bool atStart)
     const label me = Pstream::myProcNo();
     const label nobody = Pstream::nProcs();
     labelList owner(cloud_.size(), nobody);
+    const cellLocator& locator = cellLocator::New(mesh_);
     forAll(cloud_.id, i)
     {
-        if (mesh_.findCell(cloud_.position[i]) >= 0) owner[i] = me;
+        if (locator.findCell(cloud_.position[i]) >= 0) owner[i] = me;
     }
     // A centre on a processor face may be found by two ranks: lowest wins
     Pstream::listCombineGather(owner, minEqOp<label>());
     Pstream::listCombineScatter(owner);
+    couplingTraffic::add(2*sizeof(label)*owner.size());
 
     owned_.setSize(owner.size());
     DynamicList<label> outside;
@@ -282,7 +285,7 @@ void Foam::ekijoka::demCoupling::attach(immersedBoundary& ib)
     }
     restartState_.clear();
     guards_->keep();
-    lastGood_ = state();
+    takeState(lastGood_);
     lastGoodCloud_ = cloud_;
 }
 
@@ -479,7 +482,7 @@ void Foam::ekijoka::demCoupling::checkStep()
         );
     }
     guards_->keep();
-    lastGood_ = state();
+    takeState(lastGood_);
     lastGoodCloud_ = cloud_;
 }
 
@@ -489,7 +492,8 @@ void Foam::ekijoka::demCoupling::write(const Time& runTime)
     if (!active_ || !(runTime.writeTime() || runTime.timeIndex() == 0)) return;
     if (runTime.writeTime())
     {
-        writeState(state(), runTime.timeName(), false);
+        takeState(lastGood_);   // the step was checked good before this
+        writeState(lastGood_, runTime.timeName(), false);
     }
     vectorField force, torque;
     totalLoads(force, torque);
@@ -514,4 +518,6 @@ void Foam::ekijoka::demCoupling::endStep()
 void Foam::ekijoka::demCoupling::end()
 {
     times_.printTotals(Info);
+    if (ib_) ib_->printStatistics(Info);
+    stepTimes::printResources(Info);
 }

@@ -78,6 +78,25 @@ namespace ekijoka
 
 class demCoupling
 {
+    //- The coupling state carried between steps, in memory: taken after
+    //  every good step (copies, no text), written at write times and when a
+    //  guard stops the run (demCouplingState.C)
+    struct snapshot
+    {
+        scalar time = 0;
+        label timeIndex = -1;
+        long demStep = -1;
+        scalar uncoupledTime = 0, couplingTime = 0, maxVelocity = 0;
+        labelList ids;
+        vectorField acceleration, angularAcceleration;
+        vectorField virtualMassForce, virtualMassTorque;
+        //- By tag: the forces that start the next DEM run ("pre no") and,
+        //  for the last good state, the particles
+        std::vector<double> demForce, demTorque;
+        std::vector<double> demPosition, demVelocity, demOmega;
+        immersedBoundary::carriedState ib;
+    };
+
     // Private data
 
         const fvMesh& mesh_;
@@ -112,7 +131,7 @@ class demCoupling
         autoPtr<dictionary> restartState_;  //!< coupling state read
         autoPtr<dictionary> guardsDict_;
         autoPtr<runGuards> guards_;
-        dictionary lastGood_;      //!< coupling state of the last good step
+        snapshot lastGood_;        //!< coupling state of the last good step
         particleCloud lastGoodCloud_;
         scalar cellSize_;          //!< IB cell size (0: IB off)
 
@@ -158,8 +177,9 @@ class demCoupling
             //- The LIGGGHTS restart to start from, or empty (fresh start)
             fileName findRestart() const;
 
-            //- The coupling state carried between steps (collective)
-            dictionary state() const;
+            //- Update s to the coupling state now (collective); the DEM's
+            //  arrays are gathered only when the DEM has run since s
+            void takeState(snapshot& s) const;
 
             //- Restore it after the DEM is set up on a restart
             void restoreState();
@@ -168,7 +188,7 @@ class demCoupling
             //  the DEM back to the state's particles first
             void writeState
             (
-                const dictionary& state,
+                const snapshot& state,
                 const word& timeName,
                 const bool rewind
             );

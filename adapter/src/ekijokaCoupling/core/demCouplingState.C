@@ -70,65 +70,78 @@ Foam::fileName Foam::ekijoka::demCoupling::findRestart() const
 }
 
 
-Foam::dictionary Foam::ekijoka::demCoupling::state() const
+void Foam::ekijoka::demCoupling::takeState(snapshot& s) const
 {
-    dictionary d;
-    d.add("time", mesh_.time().value());
-    d.add("timeIndex", mesh_.time().timeIndex());
-    d.add("demStep", label(dem_->step()));
-    d.add("uncoupledTime", uncoupledTime_);
-    d.add("couplingTime", couplingTime_);
-    d.add("maxVelocity", guards_.valid() ? guards_->maxVelocity() : 0);
-    d.add("ids", cloud_.id);
-    d.add("acceleration", acceleration_);
-    d.add("angularAcceleration", angularAcceleration_);
-    d.add("virtualMassForce", virtualMassForce_);
-    d.add("virtualMassTorque", virtualMassTorque_);
-    // by tag: the forces that start the next DEM run ("pre no") and, for
-    // the last good state, the particles
-    d.add("demForce", toField(dem_->gather("f")));
-    d.add("demTorque", toField(dem_->gather("torque")));
-    d.add("demPosition", toField(dem_->gather("x")));
-    d.add("demVelocity", toField(dem_->gather("v")));
-    d.add("demOmega", toField(dem_->gather("omega")));
-    if (ib_) ib_->writeState(d);
-    return d;
+    s.time = mesh_.time().value();
+    s.timeIndex = mesh_.time().timeIndex();
+    s.uncoupledTime = uncoupledTime_;
+    s.couplingTime = couplingTime_;
+    s.maxVelocity = guards_.valid() ? guards_->maxVelocity() : 0;
+    s.ids = cloud_.id;
+    s.acceleration = acceleration_;
+    s.angularAcceleration = angularAcceleration_;
+    s.virtualMassForce = virtualMassForce_;
+    s.virtualMassTorque = virtualMassTorque_;
+    // Between coupling steps the DEM has not moved: keep its arrays
+    const long step = dem_->step();
+    if (step != s.demStep || s.demPosition.size() != 3*size_t(dem_->nParticles()))
+    {
+        s.demStep = step;
+        s.demForce = dem_->gather("f");
+        s.demTorque = dem_->gather("torque");
+        s.demPosition = dem_->gather("x");
+        s.demVelocity = dem_->gather("v");
+        s.demOmega = dem_->gather("omega");
+        couplingTraffic::add(5*sizeof(double)*s.demOmega.size());
+    }
+    if (ib_) ib_->saveState(s.ib);
 }
 
 
 void Foam::ekijoka::demCoupling::writeState
 (
-    const dictionary& state,
+    const snapshot& state,
     const word& timeName,
     const bool rewind
 )
 {
     const fileName dir = restartDir(timeName);
     if (Pstream::master()) mkDir(dir);
-    if (rewind)
+    if (rewind && state.demPosition.size() == 3*size_t(dem_->nParticles()))
     {
-        const vectorField x(state.get<vectorField>("demPosition"));
-        if (x.size() == label(dem_->nParticles()))
-        {
-            dem_->scatter("x", fromField(x));
-            dem_->scatter("v", fromField(state.get<vectorField>("demVelocity")));
-            dem_->scatter("omega", fromField(state.get<vectorField>("demOmega")));
-            dem_->command
-            (
-                "reset_timestep " + std::to_string(state.get<label>("demStep"))
-            );
-        }
+        dem_->scatter("x", state.demPosition);
+        dem_->scatter("v", state.demVelocity);
+        dem_->scatter("omega", state.demOmega);
+        dem_->command("reset_timestep " + std::to_string(state.demStep));
     }
     dem_->command("write_restart " + dir/"liggghts.restart");
 
-    // every rank its own share (processorN/<time>/uniform)
+    // every rank its own share (processorN/<time>/uniform), at full
+    // precision whatever the case's writePrecision: a restart continues
+    // the run it stopped
     const fileName mine = mesh_.time().path()/timeName/"uniform";
     mkDir(mine);
     OFstream os(mine/stateName);
     os.precision(17);
     os  << "FoamFile { version 2.0; format ascii; class dictionary; object "
         << stateName << "; }\n";
-    state.write(os, false);
+    os.writeEntry("time", state.time);
+    os.writeEntry("timeIndex", state.timeIndex);
+    os.writeEntry("demStep", label(state.demStep));
+    os.writeEntry("uncoupledTime", state.uncoupledTime);
+    os.writeEntry("couplingTime", state.couplingTime);
+    os.writeEntry("maxVelocity", state.maxVelocity);
+    os.writeEntry("ids", state.ids);
+    os.writeEntry("acceleration", state.acceleration);
+    os.writeEntry("angularAcceleration", state.angularAcceleration);
+    os.writeEntry("virtualMassForce", state.virtualMassForce);
+    os.writeEntry("virtualMassTorque", state.virtualMassTorque);
+    os.writeEntry("demForce", toField(state.demForce));
+    os.writeEntry("demTorque", toField(state.demTorque));
+    os.writeEntry("demPosition", toField(state.demPosition));
+    os.writeEntry("demVelocity", toField(state.demVelocity));
+    os.writeEntry("demOmega", toField(state.demOmega));
+    if (ib_ && ib_->active()) state.ib.write(os);
 }
 
 

@@ -30,6 +30,9 @@ Foam::string firstOverRanks(const Foam::string& local)
     return string();
 }
 
+//- Copy the written fields of the mesh into copies. Every step keeps one:
+//  the copies of the last step are overwritten in place (a memory copy),
+//  and made anew only when the set of fields changes.
 template<class Type>
 void copyAll
 (
@@ -38,29 +41,43 @@ void copyAll
 )
 {
     using namespace Foam;
-    const wordList names(mesh.sortedNames<Type>());
-    copies.clear();
-    copies.setSize(names.size());
-    label n = 0;
-    for (const word& name : names)
+    DynamicList<const Type*> fields;
+    for (const word& name : mesh.sortedNames<Type>())
     {
         const Type& f = mesh.lookupObject<Type>(name);
-        if (f.writeOpt() != IOobject::AUTO_WRITE) continue;
+        if (f.writeOpt() == IOobject::AUTO_WRITE) fields.append(&f);
+    }
+    bool same = (fields.size() == copies.size());
+    for (label i = 0; same && i < fields.size(); ++i)
+    {
+        same = (copies[i].name() == fields[i]->name());
+    }
+    if (same)
+    {
+        forAll(fields, i)
+        {
+            copies[i] == *fields[i];    // internal and boundary values
+        }
+        return;
+    }
+    copies.clear();
+    copies.setSize(fields.size());
+    forAll(fields, i)
+    {
         copies.set
         (
-            n++,
+            i,
             new Type
             (
                 IOobject
                 (
-                    name, mesh.time().timeName(), mesh,
+                    fields[i]->name(), mesh.time().timeName(), mesh,
                     IOobject::NO_READ, IOobject::NO_WRITE, false
                 ),
-                f
+                *fields[i]
             )
         );
     }
-    copies.setSize(n);
 }
 
 //- Write a field into dir (regIOobject::write would move it to the current

@@ -3,9 +3,11 @@ Class
     Foam::ekijoka::stepTimes
 
 Description
-    Wall-clock time spent per part of a time step (fluid, DEM, exchange, IB),
-    printed every step and summed over the run: where the time goes is the
-    first thing a user asks of a coupled run.
+    Wall-clock time spent per part of a time step (fluid, DEM, exchange, IB,
+    guards, output), printed every step and summed over the run: where the
+    time goes is the first thing a user asks of a coupled run. A scope opened
+    inside another (the IB's forcing inside the fluid's pressure corrector)
+    counts for its own part only: the parts add up to the step.
 
 \*---------------------------------------------------------------------------*/
 
@@ -13,29 +15,58 @@ Description
 #define ekijoka_stepTimes_H
 
 #include "Ostream.H"
+#include "Pstream.H"
 #include <chrono>
+#include <fstream>
+#include <string>
 
 namespace Foam
 {
 namespace ekijoka
 {
 
+//- Bytes this rank sends and receives for the coupling (payloads of the
+//  collective calls; 0 in a serial run), counted where they are made
+struct couplingTraffic
+{
+    double sent = 0, received = 0;
+    long couplingSteps = 0;
+
+    static couplingTraffic& counter()
+    {
+        static couplingTraffic t;
+        return t;
+    }
+
+    //- A collective call that moves the payload both ways
+    static void add(const double bytes)
+    {
+        if (!Pstream::parRun()) return;
+        counter().sent += bytes;
+        counter().received += bytes;
+    }
+};
+
+
 class stepTimes
 {
 public:
 
-    enum part { fluid, dem, exchange, ib, nParts };
+    enum part { fluid, dem, exchange, ib, guards, output, nParts };
 
 private:
 
     using clock = std::chrono::steady_clock;
 
-    double step_[nParts] = {0, 0, 0, 0};
-    double total_[nParts] = {0, 0, 0, 0};
+    double step_[nParts] = {};
+    double total_[nParts] = {};
+    int open_ = -1;     //!< the innermost open scope's part (-1: none)
+    long steps_ = 0;
 
     static const char* name(const int p)
     {
-        static const char* names[nParts] = {"fluid", "DEM", "exchange", "IB"};
+        static const char* names[nParts] =
+            {"fluid", "DEM", "exchange", "IB", "guards", "output"};
         return names[p];
     }
 
@@ -46,18 +77,30 @@ public:
     {
         stepTimes& owner_;
         part part_;
+        int outer_;
         clock::time_point start_;
     public:
         scope(stepTimes& owner, part p)
-        : owner_(owner), part_(p), start_(clock::now()) {}
+        :
+            owner_(owner), part_(p), outer_(owner.open_), start_(clock::now())
+        {
+            owner_.open_ = p;
+        }
         ~scope()
         {
             const double s =
                 std::chrono::duration<double>(clock::now() - start_).count();
-            owner_.step_[part_] += s;
-            owner_.total_[part_] += s;
+            owner_.add(part_, s);
+            if (outer_ >= 0) owner_.add(outer_, -s);
+            owner_.open_ = outer_;
         }
     };
+
+    void add(const int p, const double s)
+    {
+        step_[p] += s;
+        total_[p] += s;
+    }
 
     //- Print this step's split and start the next step
     void printStep(Ostream& os)
@@ -69,6 +112,7 @@ public:
             step_[p] = 0;
         }
         os << endl;
+        ++steps_;
     }
 
     void printTotals(Ostream& os) const
@@ -78,7 +122,29 @@ public:
         {
             os << ' ' << name(p) << ' ' << total_[p];
         }
-        os << endl;
+        os << " (" << steps_ << " steps)" << endl;
+    }
+
+    //- The exchange's bytes per coupling step and the peak memory
+    //  (largest rank; collective)
+    static void printResources(Ostream& os)
+    {
+        const couplingTraffic& t = couplingTraffic::counter();
+        const double n = t.couplingSteps > 0 ? t.couplingSteps : 1;
+        const scalar sent = returnReduce(t.sent/n, maxOp<scalar>());
+        const scalar received = returnReduce(t.received/n, maxOp<scalar>());
+        os << "ekijoka: exchange traffic per coupling step [bytes]: sent " << sent
+            << " received " << received << " (largest rank)" << endl;
+        // VmHWM: the resident set's high-water mark
+        scalar kB = 0;
+        std::ifstream status("/proc/self/status");
+        std::string word;
+        while (status >> word)
+        {
+            if (word == "VmHWM:") { status >> kB; break; }
+        }
+        os << "ekijoka: peak memory [MB]: "
+            << returnReduce(kB/1024, maxOp<scalar>()) << " (largest rank)" << endl;
     }
 };
 

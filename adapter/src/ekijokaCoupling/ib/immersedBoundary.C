@@ -2,9 +2,8 @@
 #include "dictionaryChecks.H"
 #include "interpolationCellPoint.H"
 #include "fvcGrad.H"
-#include "treeBoundBox.H"
-#include "indexedOctree.H"
-#include "treeDataCell.H"
+#include "cellLocator.H"
+#include "stepTimes.H"
 
 
 
@@ -138,9 +137,24 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
         );
     }
 
-    // Cell size: uniform meshes are assumed (blockMesh); in 2D the volume is
-    // an area times the mesh's thickness.
+    // Cell size: one h for the whole mesh (the band, the probe distance and
+    // phiS's ramp are in cells); in 2D the volume is an area times the
+    // mesh's thickness. A graded mesh would give each of them another
+    // meaning in every cell: refuse it.
     const scalar meanV = gSum(mesh.V())/returnReduce(mesh.nCells(), sumOp<label>());
+    const scalar minV = gMin(mesh.V()), maxV = gMax(mesh.V());
+    if (maxV > 1.01*minV)
+    {
+        inputError
+        (
+            "system/blockMeshDict", "simpleGrading",
+            "the immersed boundary needs cells of one size, but the cell "
+            "volumes range from " + Foam::name(minV) + " to " + Foam::name(maxV)
+          + " m^3 (ratio " + Foam::name(maxV/minV) + ")",
+            "mesh the region the particles move in uniformly (simpleGrading "
+            "(1 1 1), equal cell counts per length in every block)"
+        );
+    }
     if (mesh.nGeometricD() == 2)
     {
         for (direction i = 0; i < 3; ++i)
@@ -244,18 +258,22 @@ void Foam::ekijoka::immersedBoundary::locateCells()
     const scalar reach = (max(max(band_, width_), probe_) + 1)*h_;
     const boundBox& meshBb = mesh_.bounds();
 
+    const cellLocator& locator = cellLocator::New(mesh_);
+    DynamicList<label> candidates;
     forAll(cloud_.id, p)
     {
         const point& xp = cloud_.position[p];
         const scalar R = fluidRadius(p);
         const vector half(R + reach, R + reach, R + reach);
-        treeBoundBox bb(xp - half, xp + half);
+        boundBox bb(xp - half, xp + half);
         if (emptyDir_ >= 0)
         {
             bb.min()[emptyDir_] = meshBb.min()[emptyDir_] - h_;
             bb.max()[emptyDir_] = meshBb.max()[emptyDir_] + h_;
         }
-        for (const label c : mesh_.cellTree().findBox(bb))
+        candidates.clear();
+        locator.centresInBox(bb, candidates);
+        for (const label c : candidates)
         {
             const scalar d = mag(relative(C[c] - xp)) - R;
             if (d < reach && d < dist_[c])
@@ -275,6 +293,7 @@ void Foam::ekijoka::immersedBoundary::locateCells()
     forcing_.clear();
     probeCell_.clear();
     probePoint_.clear();
+    probeWeights_.clear();
 
     scalarField centre(cloud_.size());
     forAll(centre, p)
@@ -295,7 +314,15 @@ void Foam::ekijoka::immersedBoundary::locateCells()
             // probe at distance l from the surface, along the normal through c
             const point xProbe = C[c] + (probe_*h_ - d)*n;
             probePoint_.append(xProbe);
-            probeCell_.append(d > 0 ? mesh_.findCell(xProbe) : -1);
+            const label pc = d > 0 ? locator.findCell(xProbe) : -1;
+            probeCell_.append(pc);
+            // the interpolation weights of the probe, kept until the
+            // particles move (interpolationCellPoint would find them anew
+            // in every corrector)
+            if (pc >= 0)
+            {
+                probeWeights_.push_back(cellPointWeight(mesh_, xProbe, pc));
+            }
         }
     }
     phiS_.correctBoundaryConditions();
@@ -308,8 +335,7 @@ void Foam::ekijoka::immersedBoundary::findRemoteProbes()
     remoteProbe_.setSize(forcing_.size());
     remoteProbe_ = -1;
     servedRequest_.clear();
-    servedCell_.clear();
-    servedPoint_.clear();
+    servedWeights_.clear();
     nRequests_ = 0;
     if (!Pstream::parRun()) return;
 
@@ -326,6 +352,9 @@ void Foam::ekijoka::immersedBoundary::findRemoteProbes()
     asked[Pstream::myProcNo()] = mine;
     Pstream::gatherList(asked);
     Pstream::scatterList(asked);
+    label nAsked = 0;
+    for (const pointField& a : asked) nAsked += a.size();
+    couplingTraffic::add(sizeof(point)*nAsked);
 
     forAll(asked, proci)
     {
@@ -338,14 +367,17 @@ void Foam::ekijoka::immersedBoundary::findRemoteProbes()
         }
         else
         {
+            const cellLocator& locator = cellLocator::New(mesh_);
             forAll(asked[proci], j)
             {
-                const label c = mesh_.findCell(asked[proci][j]);
+                const label c = locator.findCell(asked[proci][j]);
                 if (c >= 0)
                 {
                     servedRequest_.append(nRequests_ + j);
-                    servedCell_.append(c);
-                    servedPoint_.append(asked[proci][j]);
+                    servedWeights_.push_back
+                    (
+                        cellPointWeight(mesh_, asked[proci][j], c)
+                    );
                 }
             }
         }
@@ -392,6 +424,9 @@ void Foam::ekijoka::immersedBoundary::update
         locateCells();
         located_ = cloud_.position;
     }
+    nearCellSteps_ += cells_.size();
+    forcingCellSteps_ += forcing_.size();
+    ++steps_;
     if (ids_ != cloud_.id)
     {
         // New (or first) set of particles: start the load averages afresh
@@ -517,16 +552,17 @@ void Foam::ekijoka::immersedBoundary::computeTargets(const volVectorField& U)
     {
         forAll(servedRequest_, k)
         {
-            remote[servedRequest_[k]] +=
-                interp.interpolate(servedPoint_[k], servedCell_[k]);
+            remote[servedRequest_[k]] += interp.interpolate(servedWeights_[k]);
             found[servedRequest_[k]] += 1;
         }
         Pstream::listCombineGather(remote, plusEqOp<vector>());
         Pstream::listCombineScatter(remote);
         Pstream::listCombineGather(found, plusEqOp<scalar>());
         Pstream::listCombineScatter(found);
+        couplingTraffic::add(2*(sizeof(vector) + sizeof(scalar))*nRequests_);
     }
 
+    label probei = 0;   // probeWeights_ holds the on-rank probes in order
     forAll(forcing_, i)
     {
         const label c = forcing_[i];
@@ -547,7 +583,7 @@ void Foam::ekijoka::immersedBoundary::computeTargets(const volVectorField& U)
         vector uProbe = us;
         if (probeCell_[i] >= 0)
         {
-            uProbe = interp.interpolate(probePoint_[i], probeCell_[i]);
+            uProbe = interp.interpolate(probeWeights_[probei++]);
         }
         else if (remoteProbe_[i] >= 0 && found[remoteProbe_[i]] > 0)
         {
@@ -699,17 +735,28 @@ void Foam::ekijoka::immersedBoundary::addScaled
 }
 
 
-void Foam::ekijoka::immersedBoundary::writeState(dictionary& dict) const
+void Foam::ekijoka::immersedBoundary::saveState(carriedState& s) const
 {
     if (!active_) return;
-    dictionary d;
-    d.add("ids", ids_);
-    d.add("impulse", impulse_);
-    d.add("angularImpulse", angImpulse_);
-    d.add("impulseTime", impulseTime_);
-    d.add("momentum", momentum0_);
-    d.add("angularMomentum", angMomentum0_);
-    dict.add("immersedBoundary", d);
+    s.ids = ids_;
+    s.impulse = impulse_;
+    s.angularImpulse = angImpulse_;
+    s.impulseTime = impulseTime_;
+    s.momentum = momentum0_;
+    s.angularMomentum = angMomentum0_;
+}
+
+
+void Foam::ekijoka::immersedBoundary::carriedState::write(Ostream& os) const
+{
+    os.beginBlock("immersedBoundary");
+    os.writeEntry("ids", ids);
+    os.writeEntry("impulse", impulse);
+    os.writeEntry("angularImpulse", angularImpulse);
+    os.writeEntry("impulseTime", impulseTime);
+    os.writeEntry("momentum", momentum);
+    os.writeEntry("angularMomentum", angularMomentum);
+    os.endBlock();
 }
 
 
@@ -723,4 +770,15 @@ void Foam::ekijoka::immersedBoundary::readState(const dictionary& dict)
     impulseTime_ = d.get<scalar>("impulseTime");
     momentum0_ = d.get<vectorField>("momentum");
     angMomentum0_ = d.get<vectorField>("angularMomentum");
+}
+
+
+void Foam::ekijoka::immersedBoundary::printStatistics(Ostream& os) const
+{
+    if (!active_) return;
+    const scalar n = max(steps_, scalar(1));
+    os << "ekijoka: IB cells per step: near "
+        << returnReduce(nearCellSteps_/n, sumOp<scalar>())
+        << " forcing " << returnReduce(forcingCellSteps_/n, sumOp<scalar>())
+        << " (all ranks)" << endl;
 }

@@ -7,8 +7,8 @@ Description
     1997; the seed's normal-line interpolation), the solid density function
     and the hydrodynamic load on each particle.
 
-    Cells near particle p (a search bounded by the particle's box, through
-    the mesh's cell octree) get the signed distance d = |x - x_p| - R to the
+    Cells near particle p (the centres in the particle's box, from the bins
+    of cellLocator) get the signed distance d = |x - x_p| - R to the
     nearest surface. Forcing cells are those with d < band:
       - d <= 0: the target is the rigid velocity u_p + omega x r;
       - 0 < d < band: the target lies on the line from the surface point
@@ -123,7 +123,9 @@ SourceFiles
 #define ekijoka_immersedBoundary_H
 
 #include "volFields.H"
+#include "cellPointWeight.H"
 #include "particleCloud.H"
+#include <vector>
 
 namespace Foam
 {
@@ -135,6 +137,19 @@ class immersedBoundary
 public:
 
     enum class forceMethod { momentumExchange, surfaceTraction };
+
+    //- What the IB carries from one step to the next that is not in a
+    //  field: the load not yet sent and the inner momentum of the last step
+    struct carriedState
+    {
+        labelList ids;
+        vectorField impulse, angularImpulse;
+        scalar impulseTime = 0;
+        vectorField momentum, angularMomentum;
+
+        //- As the sub-dictionary immersedBoundary (readState reads it)
+        void write(Ostream& os) const;
+    };
 
 private:
 
@@ -165,14 +180,14 @@ private:
         DynamicList<label> forcing_;    //!< cells with d < band
         DynamicList<label> probeCell_;  //!< per forcing cell (-1: off-rank)
         DynamicList<point> probePoint_;
+        std::vector<cellPointWeight> probeWeights_;  //!< of on-rank probes
 
         // Probe points on another rank (parallel): each rank asks all the
         // others for the velocity at its off-rank probes
         labelList remoteProbe_;         //!< per forcing cell: request, or -1
         label nRequests_;               //!< requests of all ranks
         DynamicList<label> servedRequest_;  //!< requests this rank answers
-        DynamicList<label> servedCell_;
-        DynamicList<point> servedPoint_;
+        std::vector<cellPointWeight> servedWeights_;
 
         // Per particle (this rank's share)
         vectorField momentum0_, angMomentum0_;
@@ -181,6 +196,7 @@ private:
         labelList ids_;                 //!< cloud ids the arrays belong to
         vectorField located_;           //!< positions the cells were found for
         scalar lastSlip_;
+        scalar nearCellSteps_ = 0, forcingCellSteps_ = 0, steps_ = 0;
         vectorField startForce_;        //!< load before the first step
 
 
@@ -299,10 +315,9 @@ public:
         //- Cell size h [m] (0 when the IB is off)
         scalar cellSize() const { return h_; }
 
-        //- The state carried from one step to the next that is not in a
-        //  field: the load not yet sent and the inner momentum of the last
-        //  step (restart and last good state)
-        void writeState(dictionary& dict) const;
+        //- The state carried from one step to the next (restart and last
+        //  good state; empty ids when the IB is off)
+        void saveState(carriedState& s) const;
 
         //- Restore it (before the first update, which then keeps it)
         void readState(const dictionary& dict);
@@ -310,6 +325,9 @@ public:
         //- Largest |u_target - u| in the forcing cells after the last
         //  pressure projection of the step (all ranks)
         scalar slip() const { return lastSlip_; }
+
+        //- Mean number of near and forcing cells per step (collective)
+        void printStatistics(Ostream& os) const;
 };
 
 } // End namespace ekijoka

@@ -1,6 +1,7 @@
 #include "allToAllExchange.H"
 #include "addToRunTimeSelectionTable.H"
 #include "library_cfd_coupling.h"
+#include "stepTimes.H"
 
 namespace Foam
 {
@@ -57,6 +58,7 @@ void Foam::ekijoka::allToAllExchange::receive(particleCloud& cloud)
     pull(omega_, "omega", "vector-atom", 3);
     pull(radius_, "radius", "scalar-atom", 1);
     pull(density_, "density", "scalar-atom", 1);
+    couplingTraffic::add(11*sizeof(double)*n);  // x v omega radius density, allreduced
 
     // Tags of deleted particles come back with radius 0
     label count = 0;
@@ -111,4 +113,6 @@ void Foam::ekijoka::allToAllExchange::send(const particleCloud& cloud)
     void* lmp = dem_.handle();
     data_of_to_liggghts("dragforce", "vector-atom", lmp, force_.ptr(), "double");
     data_of_to_liggghts("hdtorque", "vector-atom", lmp, torque_.ptr(), "double");
+    couplingTraffic::add(6*sizeof(double)*n);
+    ++couplingTraffic::counter().couplingSteps;
 }
