@@ -103,6 +103,9 @@ ExecutionTime = 9 s  ClockTime = 10 s
 
 Time = 0.002
 
+GAMG:  Solving for p_rgh, Initial residual = 0.01, Final residual = 1e-4, No Iterations 4
+DICPCG:  Solving for pcorr, Initial residual = 0, Final residual = 0, No Iterations 7
+GAMG:  Solving for p_rgh, Initial residual = 1e-3, Final residual = 1e-5, No Iterations 2
 ekijoka: exchange traffic per coupling step [bytes]: sent 3360 received 9240
 ekijoka: IB cells per step: near 2100 forcing 700
 ekijoka: step time [s]: fluid 0.2 DEM 0.05 exchange 0.01 IB 0.1 guards 0.001 output 0.002
@@ -110,8 +113,9 @@ ExecutionTime = 9.5 s  ClockTime = 10 s
 
 Time = 0.003
 
+GAMG:  Solving for p_rgh, Initial residual = 0.01, Final residual = 1e-4, No Iterations 4
 ekijoka: exchange traffic per coupling step [bytes]: sent 3360 received 9240
-ekijoka: IB cells per step: near 2300 forcing 900
+ekijoka: IB cells per step: near 2300 forcing 900 (all ranks)
 ekijoka: step time [s]: fluid 0.4 DEM 0.15 exchange 0.03 IB 0.1 guards 0.003 output 0.002
 ExecutionTime = 10.3 s  ClockTime = 11 s
 
@@ -122,6 +126,7 @@ End
 
 STOCK_LOG = """Time = 0.001
 
+GAMG:  Solving for p_rgh, Initial residual = 1, Final residual = 1e-4, No Iterations 5
 ExecutionTime = 1 s  ClockTime = 1 s
 
 Time = 0.002
@@ -148,9 +153,10 @@ def test_log_parser_reads_every_line():
     assert (r["sent"], r["received"]) == (3360, 9240)
     assert r["ib_cells"] == {"near": pytest.approx(2200), "forcing": pytest.approx(800)}
     assert r["peak_mb"] == 412.5
+    assert r["p_iterations"] == pytest.approx((4 + 2 + 4) / 2)    # p_rgh only (not pcorr)
     s = parse_log(STOCK_LOG, warmup=1)
     assert s["steps"] == 3 and s["cpu_per_step"] == pytest.approx(0.3)
-    assert s["parts"] == {} and s["ib_cells"] == {}
+    assert s["parts"] == {} and s["ib_cells"] == {} and s["p_iterations"] == 0   # the first step is not counted
     assert all(np.isnan(s[k]) for k in ("sent", "received", "peak_mb"))
     # the lines may carry a rank prefix (Pout); the largest rank's traffic is kept
     ranks = "[0] ekijoka: exchange traffic per coupling step [bytes]: sent 100 received 200\n" \

@@ -354,7 +354,7 @@ _NUM = r"[-+0-9.eEinfa]+"
 
 def _pairs(text):
     """'name value name value ...' as {name: float} (nan for a value that is not a number)."""
-    words = text.split()
+    words = re.sub(r"\([^)]*\)", " ", text).split()      # without notes like "(all ranks)"
     out = {}
     for name, value in zip(words[0::2], words[1::2]):
         try:
@@ -376,9 +376,17 @@ def parse_log(text, warmup=WARMUP):
                    step [bytes]: sent S received R'; the largest rank's mean if ranks print)
       ib_cells     {name: mean} of 'ekijoka: IB cells per step: near N forcing K'
       peak_mb      'ekijoka: peak memory [MB]: X' (the largest)
+      p_iterations pressure (p_rgh or p) solver iterations per measured step, all
+                   correctors (still water converges in fewer than a moving flow)
     Missing lines give nan (empty dicts for parts and ib_cells)."""
     step_rows, exec_times, traffic, ib_rows, peaks = [], [], {}, [], []
+    p_iters = 0
     for line in text.splitlines():
+        m = re.match(r"^(?:\[\d+\]\s*)?\w+:\s+Solving for p(?:_rgh)?,.*No Iterations (\d+)", line)
+        if m:
+            if warmup <= len(exec_times):
+                p_iters += int(m.group(1))
+            continue
         m = re.match(_RANK + r"ekijoka: step time \[s\]:(.*)$", line)
         if m:
             step_rows.append(_pairs(m.group(2)))
@@ -415,7 +423,8 @@ def parse_log(text, warmup=WARMUP):
     late_ib = ib_rows[warmup:] if len(ib_rows) > warmup else ib_rows
     ib_cells = {k: float(np.mean([r.get(k, np.nan) for r in late_ib])) for k in ib_names}
     return dict(parts=parts, steps=steps, measured=measured, cpu_per_step=cpu, sent=sent, received=received,
-                ib_cells=ib_cells, peak_mb=max(peaks) if peaks else float("nan"))
+                ib_cells=ib_cells, peak_mb=max(peaks) if peaks else float("nan"),
+                p_iterations=p_iters / measured if measured > 0 else float("nan"))
 
 
 def wall_per_step(stamps, warmup=WARMUP):
@@ -516,6 +525,7 @@ def measure(case: CostCase, coupled: SolverRun, stock: SolverRun, warmup=WARMUP,
         parts_sum_s=parts_sum, other_s=coupled_wall - parts_sum, coupled_s=coupled_wall,
         coupled_cpu_s=c["cpu_per_step"], stock_s=stock_wall, stock_cpu_s=s["cpu_per_step"],
         ratio=coupled_wall / stock_wall, ratio_cpu=c["cpu_per_step"] / s["cpu_per_step"],
+        p_iterations=c["p_iterations"], stock_p_iterations=s["p_iterations"],
         extra_us_per_particle_step=1e6 * (coupled_wall - stock_wall) / n,
         total_us_per_particle_step=1e6 * coupled_wall / n,
         DEM_us_per_particle_dem_step=1e6 * c["parts"].get("DEM", np.nan) / (n * dem_steps),
@@ -586,14 +596,17 @@ def markdown_table(rows):
     parts = list(dict.fromkeys(k[:-2] for r in rows for k in r if k.endswith("_s") and k[:-2] in
                                {p for r2 in rows for p in _part_names(r2)}))
     head = (["case", "cells", "np"] + [f"{p} [ms]" for p in parts]
-            + ["coupled [ms]", "stock [ms]", "ratio", "extra us/particle-step", "IB us/forcing cell",
+            + ["coupled [ms]", "stock [ms]", "ratio", "p iterations/step (coupled/stock)",
+               "extra us/particle-step", "IB us/forcing cell",
                "sent/recv [B/coupling]", "peak MB (coupled/stock)"])
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
         cells = [r["case"], str(r["cells"]), str(r["np"])]
         cells += [nan_fmt(1e3 * r.get(f"{p}_s", np.nan), ".2f") for p in parts]
         cells += [nan_fmt(1e3 * r["coupled_s"], ".1f"), nan_fmt(1e3 * r["stock_s"], ".1f"),
-                  nan_fmt(r["ratio"], ".2f"), nan_fmt(r["extra_us_per_particle_step"], ".1f"),
+                  nan_fmt(r["ratio"], ".2f"),
+                  f"{nan_fmt(r['p_iterations'], '.1f')}/{nan_fmt(r['stock_p_iterations'], '.1f')}",
+                  nan_fmt(r["extra_us_per_particle_step"], ".1f"),
                   nan_fmt(r["IB_us_per_forcing_cell"], ".3f"),
                   f"{nan_fmt(r['sent_bytes'], '.0f')}/{nan_fmt(r['received_bytes'], '.0f')}",
                   f"{nan_fmt(r['peak_mb'], '.0f')}/{nan_fmt(r['stock_peak_mb'], '.0f')}"]
@@ -641,13 +654,14 @@ def plot(rows, path):
            title=f"per part (open markers: 3D), {rows[0]['np']} rank{'s' if rows[0]['np'] > 1 else ''}")
     ax.grid(True, which="both", lw=0.3)
     ax.legend(fontsize=7)
-    for dims, marker, fill in ((2, "o", None), (3, "s", "none")):
-        sel = [r for r in rows if r["dims"] == dims]
-        if sel:
-            bx.plot([r["n"] for r in sel], [r["ratio"] for r in sel], "-" if dims == 2 else "none", marker=marker,
-                    mfc=fill, color="C0", label=f"{dims}D")
+    for key, colour, what in (("ratio", "C0", "wall time"), ("ratio_cpu", "C1", "ExecutionTime (CPU)")):
+        for dims, marker, fill in ((2, "o", None), (3, "s", "none")):
+            sel = [r for r in rows if r["dims"] == dims]
+            if sel:
+                bx.plot([r["n"] for r in sel], [r[key] for r in sel], "-" if dims == 2 else "none", marker=marker,
+                        mfc=fill, color=colour, label=f"{dims}D, {what}")
     bx.axhline(1, color="k", lw=0.5)
-    bx.set(xscale="log", xlabel="particles N", ylabel="coupled / stock interFoam (wall time per step)",
+    bx.set(xscale="log", xlabel="particles N", ylabel="coupled / stock interFoam, per step",
            title="cost of the coupling")
     bx.grid(True, which="both", lw=0.3)
     bx.legend(fontsize=7)

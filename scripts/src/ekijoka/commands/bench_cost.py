@@ -16,12 +16,16 @@ measured. Writes
                     wall time not in a part), coupled_s and stock_s (wall time per step,
                     from the arrival of the ExecutionTime lines), coupled_cpu_s and
                     stock_cpu_s (from ExecutionTime itself: the master's CPU time),
-                    ratio = coupled_s / stock_s (ratio_cpu likewise), microseconds per
+                    ratio = coupled_s / stock_s (ratio_cpu likewise), the pressure
+                    solver's iterations per step of each (p_iterations,
+                    stock_p_iterations: stock's water stays still and converges in
+                    fewer), microseconds per
                     particle-step (extra over stock, and in all), DEM per particle and
                     DEM step, IB per particle and per forcing cell, IB cells near and
                     forcing, bytes sent and received per coupling step, peak memory
                     [MB] of the largest rank (peak_source: the solver's line or
-                    ru_maxrss) and stock's, and each run's wall time;
+                    ru_maxrss) and stock's, each run's wall time and the machine's
+                    load average when it started (load_avg, stock_load_avg);
   OUTDIR/cost.md    the table printed at the end;
   OUTDIR/cost.png   time per step of each part against N, and the ratio to stock.
 A value the solver does not print is nan. The cases stay in OUTDIR/<2d|3d>_n<N>/
