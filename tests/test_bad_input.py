@@ -110,6 +110,15 @@ def test_probe_inside_the_forcing_band(tmp_path, foam_env):
     expect_error(c, foam_env, "immersedBoundary.probeDistance", "outside the forcing band")
 
 
+def test_graded_mesh_under_the_ib(tmp_path, foam_env):
+    # the band, the probe and phiS's ramp are in cells of one size h: a mesh graded 4:1
+    # was accepted without a word before (issue 15)
+    c = case(tmp_path, dem_properties=GOOD_PROPS + "immersedBoundary { }\n")
+    mesh = c.root / "system/blockMeshDict"
+    mesh.write_text(mesh.read_text().replace("simpleGrading (1 1 1)", "simpleGrading (4 1 1)"))
+    expect_error(c, foam_env, "system/blockMeshDict", "simpleGrading", "cells of one size", "(1 1 1)")
+
+
 def test_virtual_mass_without_reference_density(tmp_path, foam_env):
     c = case(tmp_path, dem_properties=GOOD_PROPS + "immersedBoundary { virtualMass 1.5; }\n")
     expect_error(c, foam_env, "immersedBoundary.referenceDensity", "missing", "referenceDensity 1000;")

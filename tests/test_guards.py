@@ -141,9 +141,11 @@ def test_particle_leaving_the_mesh_stops_with_the_last_good_state(tmp_path, foam
     assert "index 15;" in (good / "uniform/time").read_text()
     assert np.all(np.isfinite(read_internal_field(good / "U")))
     state = (good / "uniform/ekijokaCoupling").read_text()
-    z = float(re.search(r"demPosition\s+1\s*\(\s*\(\s*\S+\s+\S+\s+(\S+)\s*\)", state).group(1))
+    num = r"([-+0-9.eE]+)"
+    z = float(re.search(rf"demPosition\s+1\s*\(\s*\(\s*{num}\s+{num}\s+{num}\s*\)", state).group(3))
     t = 0.015
-    assert z == pytest.approx(0.07 + 2 * t - 0.5 * 9.81 * t * t, rel=1e-9)
+    # written at full precision (17 digits), whatever the case's writePrecision
+    assert z == pytest.approx(0.07 + 2 * t - 0.5 * 9.81 * t * t, rel=1e-12)
 
 
 def light_particle(root, virtual_mass):
