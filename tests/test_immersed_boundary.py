@@ -5,6 +5,7 @@ import pytest
 
 import ekijoka
 from ekijoka._foam import read_internal_field, time_dirs
+from ekijoka._reference import reference_note
 from ekijoka._settling import floating_case, immersion_history, run_tencate, tencate_reference
 from foamcase import BoxCase, deck_header, run_solver
 
@@ -117,14 +118,40 @@ def test_settling_is_the_same_on_two_ranks(tmp_path, foam_env):
     np.testing.assert_allclose(runs[1].vz, runs[0].vz, rtol=1e-5, atol=1e-8)
 
 
-def test_coarse_ten_cate_e2_follows_the_experiment(tmp_path, foam_env):
-    """ten Cate et al. (2002) E2 (Re 4.1, density ratio 1.16) at d/h = 4 for 0.5 s,
-    against the digitised settling velocity (../shared/reference)."""
-    r = run_tencate(tmp_path / "E2", "E2", 4, 0.5, nprocs=2, env=foam_env)
-    # measured 6.9 % rms (d/h = 6: 4.0 %); 10 % leaves room for the digitisation (a few %)
-    # and the coarse mesh, and fails for a sphere without the fluid's drag or added mass
-    assert r.velocity_error() < 0.10
+@pytest.fixture(scope="module")
+def coarse_e2(tmp_path_factory, foam_env):
+    """ten Cate et al. (2002) E2 (Re 4.1, density ratio 1.16) at d/h = 4 for 0.8 s on 2
+    ranks: the experiment's sphere reaches its plateau by about 0.7 s."""
+    return run_tencate(tmp_path_factory.mktemp("coarse") / "E2", "E2", 4, 0.8, nprocs=2, env=foam_env)
+
+
+def test_coarse_ten_cate_e2_reaches_the_published_terminal_speed(coarse_e2):
+    """Against the paper's own number, u_inf = 0.06 m/s (ten Cate et al. 2002, Table 1),
+    which needs no reference folder."""
+    r = coarse_e2
+    # measured: largest speed 0.0565 m/s by 0.8 s, -5.8 % (run to 2.5 s it reaches about
+    # 0.0577, -3.9 %, README; the digitised experiment is itself 2.7 % below u_inf at
+    # 0.77 s); 8 % allows those 5.8 % and 2 points for changes of the method; the
+    # smoothed-surface traction's 0.112 m/s, or a sphere without the fluid's drag, fails
+    assert abs(r.terminal_error_published()) < 0.08, r.terminal_velocity()
+    # and the largest speed is the plateau, not a spike of the coarse mesh: the mean speed
+    # over the last 0.1 s (the fall) within 4 % of it (measured 0.0552 m/s, 2.3 % below)
+    last = r.t >= r.t[-1] - 0.1 - 1e-9
+    mean = (r.z[last][0] - r.z[-1]) / (r.t[-1] - r.t[last][0])
+    assert mean > 0.96 * r.terminal_velocity(), (mean, r.terminal_velocity())
+
+
+def test_coarse_ten_cate_e2_follows_the_measured_curve(request):
+    """Against the digitised settling velocity (the reference folder, see
+    ekijoka._reference); skipped without it."""
     ref = tencate_reference("E2", "velocity")
-    inside = ref[ref[:, 0] <= 0.5]
+    if ref is None:
+        pytest.skip(reference_note("tenCate2002_E2_*_velocity_vs_time.csv"))
+    r = request.getfixturevalue("coarse_e2")
+    # measured 4.2 % rms over 0.8 s (d/h = 6: 3.5 %, README); 7 % leaves room for the
+    # digitisation (a few %) and fails for a sphere without the fluid's drag or added mass
+    assert r.velocity_error() < 0.07
+    # pointwise: measured at most 11.0 % (at 0.12 s, in the acceleration), so 15 %
+    inside = ref[ref[:, 0] <= r.t[-1]]
     v = np.interp(inside[:, 0], r.t, r.vz)
     np.testing.assert_allclose(v, inside[:, 1], rtol=0.15)

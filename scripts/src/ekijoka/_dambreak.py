@@ -11,8 +11,9 @@ from pathlib import Path
 import numpy as np
 
 from ._boxcase import run
-from ._cases import clone_case, repo_root
+from ._cases import clone_case
 from ._errors import EkijokaError
+from ._reference import reference_file
 
 A = 0.05715  # [m] column width a = 2.25 in (the case's blockMesh scale)
 G = 9.81
@@ -34,17 +35,16 @@ METHODS["CULtangent-uncorrected"] = dict(
     fvSolution={"solvers/alpha.water.*/method": "CULtangent", "solvers/alpha.water.*/volumeCorrection": "no"})
 
 
-def reference(root=None):
-    """(T, Z) of the experiment, from ../shared/reference (n^2 = 2, a = 2.25 in)."""
-    root = Path(root) if root else repo_root()
-    for base in (root.parent / "shared" / "reference", root / "reference"):
-        path = base / REFERENCE
-        if path.is_file():
-            rows = [l.split(",") for l in path.read_text().splitlines()
-                    if l.strip() and not l.startswith("#") and l[0] not in "TZ"]
-            return np.array(rows, dtype=float)
-    raise EkijokaError(f"{root.parent / 'shared/reference' / REFERENCE}: not found; fix: "
-                       "put the shared reference data beside the checkout")
+def reference():
+    """(T, Z) of the experiment (n^2 = 2, a = 2.25 in) from the reference folder
+    (ekijoka._reference: $EKIJOKA_REFERENCE or ../shared/reference), or None with a
+    one-line note when it is missing."""
+    path = reference_file(REFERENCE)
+    if path is None:
+        return None
+    rows = [l.split(",") for l in path.read_text().splitlines()
+            if l.strip() and not l.startswith("#") and l[0] not in "TZ"]
+    return np.array(rows, dtype=float)
 
 
 @dataclass
@@ -146,8 +146,11 @@ class DamBreakRun:
         return np.array(out).reshape(-1, 2)
 
     def front_error(self, ref=None):
-        """Z_sim - Z_exp at the measured T (those the run reached): (T, Z_exp, Z_sim)."""
+        """Z_sim - Z_exp at the measured T (those the run reached): (T, Z_exp, Z_sim);
+        no rows without the reference curve."""
         ref = reference() if ref is None else ref
+        if ref is None:
+            return np.empty((0, 3))
         tf = self.front()
         T, Z = tf[:, 0] * T_SCALE, tf[:, 1] / A
         keep = ref[:, 0] <= T[-1] if len(T) else ref[:, 0] < 0

@@ -1,9 +1,12 @@
 """The ten Cate et al. (2002) settling sphere (Phys. Fluids 14:4012) and a floating
 sphere, built as BoxCase runs of interIbDemFoam, with their error measures.
 
-Reference data: ../shared/reference/tenCate2002_*.csv (see the README there)."""
+The cases' fluids are the paper's published numbers (TENCATE_CASES), so set-up needs no
+data folder. The digitised curves (velocity and gap against time) are read from the
+reference folder (ekijoka._reference: $EKIJOKA_REFERENCE or ../shared/reference, files
+tenCate2002_*.csv, see the README there); without it the curve comparisons are nan and
+one note says so."""
 import csv
-import os
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -11,24 +14,27 @@ from pathlib import Path
 import numpy as np
 
 from ._boxcase import DECK_FOOTER, BoxCase, deck_header, run_solver
-from ._cases import repo_root
 from ._errors import EkijokaError
 from ._foam import read_internal_field, time_dirs
 from ._particles import read_particles
+from ._reference import reference_file
 
 D_P, RHO_P = 0.015, 1120.0            # nylon sphere
 BOX = (0.1, 0.1, 0.16)                # m
 Z0 = 0.1275                           # release height of the centre (gap 8 d_p)
 GAMG = "solver GAMG; smoother DIC; tolerance 1e-7; relTol 0.01;"
 
-
-def reference_dir() -> Path:
-    """../shared/reference beside the checkout, or $EKIJOKA_REFERENCE."""
-    d = Path(os.environ.get("EKIJOKA_REFERENCE") or repo_root().parent / "shared" / "reference")
-    if not d.is_dir():
-        raise EkijokaError(f"{d}: reference data not found; fix: put the project's shared/ folder "
-                           "beside the checkout, or set EKIJOKA_REFERENCE to its reference folder")
-    return d
+# ten Cate, Nieuwstad, Derksen & Van den Akker (2002), Phys. Fluids 14(11):4012-4025,
+# doi:10.1063/1.1512918, Table 1: the fluid's density rho_f [kg/m^3] and dynamic viscosity
+# mu_f [Pa s], and the measured terminal velocity u_inf [m/s], of the four experiments with a
+# nylon sphere (D_P 15 mm, RHO_P 1120 kg/m^3). As carried by LBDEMcoupling's and musubi's
+# examples (see ../shared/reference/tenCate2002_cases.csv, whose header names them).
+TENCATE_CASES = {   # case: (rho_f, mu_f, u_inf)
+    "E1": (970.0, 0.373, 0.038),
+    "E2": (965.0, 0.212, 0.060),
+    "E3": (962.0, 0.113, 0.091),
+    "E4": (960.0, 0.058, 0.128),
+}
 
 
 def _read_csv(path):
@@ -37,22 +43,24 @@ def _read_csv(path):
 
 
 def tencate_fluid(case: str) -> dict:
-    header, rows = _read_csv(reference_dir() / "tenCate2002_cases.csv")
-    for r in rows:
-        if r[0] == case:
-            rec = dict(zip(header, r))
-            return {"rho": float(rec["rho_f_kg_m3"]), "nu": float(rec["nu_f_m2_s"]),
-                    "u_inf": float(rec["u_inf_exp_m_s"]), "Re": float(rec["Re_derived"])}
-    raise EkijokaError(f"tenCate2002_cases.csv: no case {case} (E1-E4)")
+    """rho [kg/m^3], nu [m^2/s], u_inf [m/s] and Re = rho u_inf d_p / mu of a case. nu is
+    mu/rho to 5 significant figures (the figures every run so far was set up with)."""
+    if case not in TENCATE_CASES:
+        raise EkijokaError(f"ten Cate case {case}: unknown; fix: use one of {', '.join(TENCATE_CASES)}")
+    rho, mu, u_inf = TENCATE_CASES[case]
+    return {"rho": rho, "nu": float(f"{mu / rho:.5g}"), "u_inf": u_inf, "Re": rho * u_inf * D_P / mu}
 
 
-def tencate_reference(case: str, what: str) -> np.ndarray:
+def tencate_reference(case: str, what: str):
     """(t, value) of the digitised curve: what = 'velocity' (m/s, negative down) or
-    'gap' (h/d_p)."""
-    matches = sorted(reference_dir().glob(f"tenCate2002_{case}_*_{what}_vs_time.csv"))
-    if not matches:
-        raise EkijokaError(f"no reference {what} curve for {case} in {reference_dir()}")
-    _, rows = _read_csv(matches[0])
+    'gap' (h/d_p); None (with a one-line note) when the reference folder or the curve is
+    missing."""
+    if case not in TENCATE_CASES:
+        raise EkijokaError(f"ten Cate case {case}: unknown; fix: use one of {', '.join(TENCATE_CASES)}")
+    path = reference_file(f"tenCate2002_{case}_*_{what}_vs_time.csv")
+    if path is None:
+        return None
+    _, rows = _read_csv(path)
     data = np.array(rows, dtype=float)
     return data[np.argsort(data[:, 0])]
 
@@ -73,8 +81,11 @@ def tencate_dt(case: str, res: float) -> float:
 
 
 def tencate_arrival(case: str, gap=1.0) -> float:
-    """The time the experiment's sphere reaches a gap of `gap` d_p to the bottom [s]."""
+    """The time the experiment's sphere reaches a gap of `gap` d_p to the bottom [s], or
+    nan without the reference curve."""
     ref = tencate_reference(case, "gap")
+    if ref is None:
+        return np.nan
     i = np.nonzero(ref[:, 1] < gap)[0][0]
     return float(np.interp(gap, ref[i - 1:i + 1, 1][::-1], ref[i - 1:i + 1, 0][::-1]))
 
@@ -114,8 +125,11 @@ class SettlingResult:
 
     def velocity_error(self):
         """Relative error of the settling velocity against the reference curve, over the
-        reference points inside the run (before the sphere feels the bottom: gap > 1 d)."""
+        reference points inside the run (before the sphere feels the bottom: gap > 1 d);
+        nan without the reference curve."""
         ref = tencate_reference(self.case, "velocity")
+        if ref is None:
+            return np.nan
         gap = (self.z - D_P / 2) / D_P
         ok = gap > 1.0
         t_end = self.t[ok].max()
@@ -132,14 +146,23 @@ class SettlingResult:
     def terminal_error(self):
         """Relative error of the largest settling speed against the experiment's largest
         speed over the same time (so a run stopped before the plateau is not penalised for
-        the part of the acceleration the experiment had not finished either)."""
+        the part of the acceleration the experiment had not finished either); nan without
+        the reference curve (terminal_error_published needs none)."""
         ref = tencate_reference(self.case, "velocity")
+        if ref is None:
+            return np.nan
         v_exp = -ref[ref[:, 0] <= self.t.max(), 1].min()
         return float((self.terminal_velocity() - v_exp) / v_exp)
 
+    def terminal_error_published(self):
+        """Relative error of the largest settling speed against the paper's u_inf."""
+        u_inf = tencate_fluid(self.case)["u_inf"]
+        return float((self.terminal_velocity() - u_inf) / u_inf)
+
     def gap_time_error(self, gap=1.0):
         """Relative error of the time at which the gap to the bottom falls to `gap` d_p
-        (the approach to the bottom), or nan if the run stopped before it."""
+        (the approach to the bottom), or nan if the run stopped before it or without the
+        reference curve."""
         t_sim = self.arrival_time(gap)
         if np.isnan(t_sim):
             return np.nan

@@ -50,9 +50,11 @@ def _extra(sets):
 def shifted_error(r: DamBreakRun):
     """The front error after the best delay T0 of the simulation (within +-1): Martin &
     Moyce's start (the gate's release) is uncertain, and numerical fronts lead it.
-    Returns (rms [a], T0)."""
+    Returns (rms [a], T0), nan without the reference curve."""
     from .._dambreak import A, T_SCALE
     ref = reference()
+    if ref is None:
+        return (float("nan"), float("nan"))
     tf = r.front()
     T, Z = tf[:, 0] * T_SCALE, tf[:, 1] / A
     best = (float("inf"), 0.0)
@@ -68,9 +70,10 @@ def summarise(r: DamBreakRun, label=""):
     shifted, t0 = shifted_error(r)
     vol = r.volume()
     bounds = r.alpha_bounds()
-    dz = err[:, 2] - err[:, 1]
+    dz = err[:, 2] - err[:, 1]    # no rows without the reference: nan
+    rms, bias = (float(np.sqrt(np.mean(dz ** 2))), float(np.mean(dz))) if len(dz) else (np.nan, np.nan)
     return dict(method=r.method + label, mesh=f"{15 * r.n}x{3 * r.n}", cells_per_a=r.n,
-                front_rms=float(np.sqrt(np.mean(dz ** 2))), front_bias=float(np.mean(dz)),
+                front_rms=rms, front_bias=bias,
                 shifted_rms=shifted, shift_T=t0,
                 points=len(err), volume_drift=float(np.max(np.abs(vol[:, 1] / vol[0, 1] - 1))),
                 alpha_min=float(bounds[:, 1].min()), alpha_max=float(bounds[:, 2].max()),
@@ -78,8 +81,9 @@ def summarise(r: DamBreakRun, label=""):
 
 
 def pareto(rows, key="front_rms"):
-    """Rows no other row beats in both error and wall time."""
-    return [r for r in rows if not any(o[key] <= r[key] and o["wall_s"] <= r["wall_s"]
+    """Rows no other row beats in both error and wall time (none with a nan error: no
+    reference curve)."""
+    return [r for r in rows if not np.isnan(r[key]) and not any(o[key] <= r[key] and o["wall_s"] <= r["wall_s"]
                                        and (o[key], o["wall_s"]) != (r[key], r["wall_s"]) for o in rows)]
 
 
@@ -131,7 +135,8 @@ def run(args):
 
     ref = reference()
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    ax.plot(ref[:, 0], ref[:, 1], "ks", ms=5, label="Martin & Moyce (1952), a = 2.25 in")
+    if ref is not None:
+        ax.plot(ref[:, 0], ref[:, 1], "ks", ms=5, label="Martin & Moyce (1952), a = 2.25 in")
     styles = itertools.cycle(["-", "--", ":", "-."])
     colors = {m: f"C{i}" for i, m in enumerate(args.methods)}
     ls = {n: s for n, s in zip(args.res, styles)}

@@ -57,8 +57,10 @@ def run(args):
     for case, res, force in itertools.product(args.cases, args.res, args.force):
         tag = "" if force == "momentumExchange" else f" ({force})"
         end_time = args.end_time
-        if args.to_bottom:
-            end_time = max(end_time, round(1.2 * tencate_arrival(case), 1))
+        if args.to_bottom:   # (without the reference curve: --end-time)
+            arrival = tencate_arrival(case)
+            if not np.isnan(arrival):
+                end_time = max(end_time, round(1.2 * arrival, 1))
         r = run_tencate(out / f"tenCate_{case}_res{res:g}_{force}", case, res, end_time,
                         nprocs=args.np, env=env, ib=f"force {force}; {args.ib}", reuse=args.reuse, timeout=None)
         r.case_label = case + tag
@@ -67,7 +69,8 @@ def run(args):
         rows.append(dict(test=f"tenCate {case}{tag}", resolution=f"d/h={res:g}",
                          error=r.velocity_error(), error_kind="rms(v - v_exp)/max|v_exp|",
                          extra=f"max speed {r.terminal_velocity():.4f} m/s, {r.terminal_error():+.1%} "
-                               f"vs the experiment's max over the run (u_inf {u_exp}); time to gap 1 d: "
+                               f"vs the experiment's max over the run, {r.terminal_error_published():+.1%} "
+                               f"vs u_inf {u_exp}; time to gap 1 d: "
                                + ("not reached" if np.isnan(r.gap_time_error()) else f"{r.gap_time_error():+.1%}"),
                          wall_s=r.wall))
         print(rows[-1])
@@ -101,7 +104,9 @@ def run(args):
         fig, ax = plt.subplots(figsize=(7.5, 4.5))
         for case in args.cases:
             ref = tencate_reference(case, "velocity")
-            ax.plot(ref[:, 0], -ref[:, 1], ".", ms=4, color=colour[case], label=f"{case} experiment")
+            if ref is not None:
+                ax.plot(ref[:, 0], -ref[:, 1], ".", ms=4, color=colour[case], label=f"{case} experiment")
+            ax.axhline(tencate_fluid(case)["u_inf"], color=colour[case], ls=(0, (1, 3)), lw=0.8)  # the paper's u_inf
         for r in results:
             ax.plot(r.t, -r.vz, style[r.res], color=colour[r.case], lw=1.2,
                     label=f"{r.case_label} d/h={r.res:g}")
@@ -114,7 +119,8 @@ def run(args):
         fig, ax = plt.subplots(figsize=(7.5, 4.5))
         for case in args.cases:
             ref = tencate_reference(case, "gap")
-            ax.plot(ref[:, 0], ref[:, 1], ".", ms=4, color=colour[case], label=f"{case} experiment")
+            if ref is not None:
+                ax.plot(ref[:, 0], ref[:, 1], ".", ms=4, color=colour[case], label=f"{case} experiment")
         for r in results:
             ax.plot(r.t, (r.z - D_P / 2) / D_P, style[r.res], color=colour[r.case], lw=1.2,
                     label=f"{r.case_label} d/h={r.res:g}")
