@@ -121,8 +121,10 @@ def test_settling_is_the_same_on_two_ranks(tmp_path, foam_env):
 @pytest.fixture(scope="module")
 def coarse_e2(tmp_path_factory, foam_env):
     """ten Cate et al. (2002) E2 (Re 4.1, density ratio 1.16) at d/h = 4 for 0.8 s on 2
-    ranks: the experiment's sphere reaches its plateau by about 0.7 s."""
-    return run_tencate(tmp_path_factory.mktemp("coarse") / "E2", "E2", 4, 0.8, nprocs=2, env=foam_env)
+    ranks: the experiment's sphere reaches its plateau by about 0.7 s. 400 steps; 785 s
+    on the 2-core machine shared with other test runs (load 7), hence the timeout."""
+    return run_tencate(tmp_path_factory.mktemp("coarse") / "E2", "E2", 4, 0.8, nprocs=2, env=foam_env,
+                       timeout=1800)
 
 
 def test_coarse_ten_cate_e2_reaches_the_published_terminal_speed(coarse_e2):
