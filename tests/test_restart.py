@@ -6,7 +6,11 @@ The case carries every kind of state the coupling keeps between steps: resolved 
 last step, the forcing field), the virtual mass (its lagged acceleration), a heavy particle
 resting and sliding on the floor (LIGGGHTS's tangential contact history) and the forces
 that start the next DEM run. The deck follows the restart convention of the README."""
+import os
 import shutil
+import signal
+import subprocess
+import time
 
 import numpy as np
 import pytest
@@ -93,12 +97,12 @@ def relative(a, b):
     return float(np.max(np.abs(a - b)) / np.max(np.abs(b)))
 
 
-@pytest.mark.parametrize("nprocs, xs, tol", [(1, CLEAR, 1e-10), (2, CLEAR, 1e-10), (2, CUT, 1e-5)],
+@pytest.mark.parametrize("nprocs, xs, tol", [(1, CLEAR, 1e-10), (2, CLEAR, 1e-10), (2, CUT, 1e-10)],
                          ids=["1rank", "2ranks", "2ranks-cut"])
 def test_stopped_and_restarted_run_continues_like_the_unstopped_one(tmp_path, foam_env, nprocs, xs, tol):
-    """Positions 20 steps after the restart to 1e-10 relative on 1 and 2 ranks (the fields
-    are written with 12 digits). Known defect: on 2 ranks with a particle across the
-    processor boundary the first fluid step after the restart differs (README: Restart)."""
+    """Positions 20 steps after the restart to 1e-10 relative on 1 and 2 ranks, also with a
+    particle across the processor boundary (measured 4e-14 and 7e-14; that one was 5e-7
+    while the coupling state was written at writePrecision)."""
     full = tank(tmp_path / "full", END, xs)
     run_solver(full.root, foam_env, nprocs=nprocs)
     part = tank(tmp_path / "part", STOP, xs)
@@ -112,6 +116,60 @@ def test_stopped_and_restarted_run_continues_like_the_unstopped_one(tmp_path, fo
     dx, dv = relative(x_part, x_full), relative(v_part, v_full)
     print(f"restart on {nprocs} rank(s): positions {dx:.2e}, velocities {dv:.2e} (relative)")
     assert dx < tol
+
+
+# a case's Allrun runs the solver through runEkijoka (scripts/caseFunctions), which resumes
+RUN_EKIJOKA = ('. "$WM_PROJECT_DIR/bin/tools/RunFunctions" && . "$EKIJOKA_DIR/scripts/caseFunctions" '
+               '&& nProcs={n} && runEkijoka')
+
+
+def kill_all_in(root):
+    """kill -9 every process working in root (the shell, mpirun and the ranks, which
+    mpirun's own death does not stop), as a crash or an out-of-memory kill would."""
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            if os.readlink(f"/proc/{pid}/cwd").startswith(str(root)):
+                os.kill(int(pid), signal.SIGKILL)
+        except OSError:
+            pass
+
+
+@pytest.mark.parametrize("nprocs", [1, 2], ids=["1rank", "2ranks"])
+def test_killed_run_resumes_like_the_unkilled_one(tmp_path, foam_env, nprocs):
+    """kill -9 of the whole run (solver, mpirun) once t = 0.04 is written, and a later time
+    directory left half-written (fields, no coupling state: as a kill during a write
+    leaves it); running the case again resumes from 0.04, drops the cut-short time, and
+    ends where the run that was never killed ends: to 1e-8 (measured: see the print)."""
+    full = tank(tmp_path / "full", END)
+    run_solver(full.root, foam_env, nprocs=nprocs)
+
+    case = tank(tmp_path / "killed", END)
+    run(["blockMesh"], case.root, foam_env)
+    script = ["sh", "-c", RUN_EKIJOKA.format(n=nprocs)]
+    proc = subprocess.Popen(script, cwd=case.root, env=foam_env, start_new_session=True,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    top = case.root / ("processor0" if nprocs > 1 else "")
+    deadline = time.monotonic() + 600
+    while not (top / "0.04/uniform/ekijokaCoupling").is_file():
+        assert proc.poll() is None, "the run ended before it could be killed"
+        assert time.monotonic() < deadline, "t = 0.04 was never written"
+        time.sleep(0.05)
+    kill_all_in(case.root)
+    proc.wait()
+    for d in [top] if nprocs == 1 else sorted(case.root.glob("processor*")):
+        shutil.rmtree(d / "0.05", ignore_errors=True)
+        shutil.copytree(d / "0.04", d / "0.05")
+        (d / "0.05/uniform/ekijokaCoupling").unlink()
+
+    again = run(script, case.root, foam_env)
+    assert "resuming interIbDemFoam from t = 0.04" in again.stdout
+    assert not (top / "0.05").exists()
+    assert "ekijoka: restart from t = 0.04" in (case.root / "log.interIbDemFoam").read_text()
+    x_full, v_full = final_state(full)
+    x_res, v_res = final_state(case)
+    dx, dv = relative(x_res, x_full), relative(v_res, v_full)
+    print(f"killed and resumed on {nprocs} rank(s): positions {dx:.2e}, velocities {dv:.2e}")
+    assert dx < 1e-8 and dv < 1e-8
 
 
 def test_restart_needs_the_deck_convention(tmp_path, foam_env):

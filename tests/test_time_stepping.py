@@ -46,6 +46,18 @@ def test_adjustable_step_is_rounded_down_to_whole_dem_steps(tmp_path, foam_env):
     check_lift(case)
 
 
+def test_write_times_land_on_the_times_asked_for(tmp_path, foam_env):
+    # a write interval of 500 DEM steps reached in steps of at most 12: 41 steps of 12 and
+    # one of 8 land on it (rounding OpenFOAM's stretched step down gave 0.04999-like times)
+    case = lift_case(tmp_path / "writes", adjust_time_step=True, delta_t=1e-3,
+                     write_control="adjustableRunTime", write_interval=0.05,
+                     extra_control="maxDeltaT 0.00123;")
+    run_solver(case.root, foam_env)
+    names = sorted((p.name for p in case.root.iterdir() if re.fullmatch(r"[0-9.e-]+", p.name)), key=float)
+    assert names == ["0", "0.05", "0.1", "0.15", "0.2"]
+    check_lift(case)
+
+
 def test_coupling_every_three_cfd_steps(tmp_path, foam_env):
     props = 'deck "DEM/in.liggghts";\ncouplingInterval 3;\n'
     case = lift_case(tmp_path / "interval", props=props, delta_t=2e-3, write_interval=0.03,

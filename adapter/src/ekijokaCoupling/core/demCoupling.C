@@ -372,10 +372,8 @@ void Foam::ekijoka::demCoupling::checkDeltaT(const Time& runTime) const
 void Foam::ekijoka::demCoupling::adjustDeltaT(Time& runTime) const
 {
     if (!active_) return;
-    // Not adjusted to hit write times exactly (that would break the whole
-    // number again): a write happens at the first step past its time. The
-    // write-time adjustment may have stretched the step past maxDeltaT:
-    // keep to maxDeltaT.
+    // The write-time adjustment may have stretched the step past maxDeltaT:
+    // keep to maxDeltaT. Write times are met below, in whole DEM steps.
     const scalar maxDeltaT =
         runTime.controlDict().getOrDefault<scalar>("maxDeltaT", GREAT);
     scalar dt = min(runTime.deltaTValue(), maxDeltaT);
@@ -399,7 +397,26 @@ void Foam::ekijoka::demCoupling::adjustDeltaT(Time& runTime) const
                 + Foam::name(vMax) + " m/s, maxCo " + Foam::name(maxCo);
         }
     }
-    const scalar n = max(1.0, std::floor(dt/demTimeStep_*(1 + 1e-12)));
+    scalar n = max(1.0, std::floor(dt/demTimeStep_*(1 + 1e-12)));
+    const word writeControl =
+        runTime.controlDict().getOrDefault<word>("writeControl", "timeStep");
+    if (adjust && (writeControl == "adjustableRunTime" || writeControl == "adjustable"))
+    {
+        // OpenFOAM stretched the step to reach the next write time in whole
+        // steps; rounded down to DEM steps it would stop short of it (time
+        // directories 0.37999 for 0.38). Count the way there in DEM steps:
+        // the fewest CFD steps of at most n DEM steps, all but the last equal.
+        const scalar interval = runTime.controlDict().get<scalar>("writeInterval");
+        const scalar since = runTime.value() - runTime.startTime().value();
+        const label written = label((since + 0.5*demTimeStep_)/interval);
+        const scalar toWrite = (written + 1)*interval - since;
+        const scalar demSteps = toWrite/demTimeStep_;
+        const scalar whole = std::round(demSteps);
+        if (whole >= 1 && mag(demSteps - whole) < 1e-6)
+        {
+            n = std::ceil(whole/std::ceil(whole/n - 1e-9) - 1e-9);
+        }
+    }
     runTime.setDeltaT(n*demTimeStep_, false);
     Info<< "ekijoka: deltaT = " << runTime.deltaTValue() << " ("
         << label(n) << " DEM steps" << limit.c_str() << ")" << endl;

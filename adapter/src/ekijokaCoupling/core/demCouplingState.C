@@ -119,29 +119,36 @@ void Foam::ekijoka::demCoupling::writeState
     // every rank its own share (processorN/<time>/uniform), at full
     // precision whatever the case's writePrecision: a restart continues
     // the run it stopped
+    // It is written last, under a temporary name renamed when complete: a
+    // time directory with it is whole (a run killed while writing leaves
+    // none, and resumes from the time before: scripts/caseFunctions)
     const fileName mine = mesh_.time().path()/timeName/"uniform";
     mkDir(mine);
-    OFstream os(mine/stateName);
-    os.precision(17);
-    os  << "FoamFile { version 2.0; format ascii; class dictionary; object "
-        << stateName << "; }\n";
-    os.writeEntry("time", state.time);
-    os.writeEntry("timeIndex", state.timeIndex);
-    os.writeEntry("demStep", label(state.demStep));
-    os.writeEntry("uncoupledTime", state.uncoupledTime);
-    os.writeEntry("couplingTime", state.couplingTime);
-    os.writeEntry("maxVelocity", state.maxVelocity);
-    os.writeEntry("ids", state.ids);
-    os.writeEntry("acceleration", state.acceleration);
-    os.writeEntry("angularAcceleration", state.angularAcceleration);
-    os.writeEntry("virtualMassForce", state.virtualMassForce);
-    os.writeEntry("virtualMassTorque", state.virtualMassTorque);
-    os.writeEntry("demForce", toField(state.demForce));
-    os.writeEntry("demTorque", toField(state.demTorque));
-    os.writeEntry("demPosition", toField(state.demPosition));
-    os.writeEntry("demVelocity", toField(state.demVelocity));
-    os.writeEntry("demOmega", toField(state.demOmega));
-    if (ib_ && ib_->active()) state.ib.write(os);
+    const fileName partial = mine/(word(stateName) + ".writing");
+    {
+        OFstream os(partial);
+        os.precision(17);
+        os  << "FoamFile { version 2.0; format ascii; class dictionary; object "
+            << stateName << "; }\n";
+        os.writeEntry("time", state.time);
+        os.writeEntry("timeIndex", state.timeIndex);
+        os.writeEntry("demStep", label(state.demStep));
+        os.writeEntry("uncoupledTime", state.uncoupledTime);
+        os.writeEntry("couplingTime", state.couplingTime);
+        os.writeEntry("maxVelocity", state.maxVelocity);
+        os.writeEntry("ids", state.ids);
+        os.writeEntry("acceleration", state.acceleration);
+        os.writeEntry("angularAcceleration", state.angularAcceleration);
+        os.writeEntry("virtualMassForce", state.virtualMassForce);
+        os.writeEntry("virtualMassTorque", state.virtualMassTorque);
+        os.writeEntry("demForce", toField(state.demForce));
+        os.writeEntry("demTorque", toField(state.demTorque));
+        os.writeEntry("demPosition", toField(state.demPosition));
+        os.writeEntry("demVelocity", toField(state.demVelocity));
+        os.writeEntry("demOmega", toField(state.demOmega));
+        if (ib_ && ib_->active()) state.ib.write(os);
+    }
+    Foam::mv(partial, mine/stateName);
 }
 
 
@@ -203,7 +210,8 @@ void Foam::ekijoka::demCoupling::fail(const string& why, const string& fix)
             stderr,
             "ekijoka: error: run stopped at step %ld (t = %s s): %s; last good "
             "state (step %ld, t = %s s: fluid fields, uniform/liggghts.restart, "
-            "uniform/ekijokaCoupling) written to %s/; fix: %s\n",
+            "uniform/ekijokaCoupling) written to %s/; fix: %s, then resume from "
+            "it (the case's ./Allrun again, or startFrom latestTime)\n",
             long(t.timeIndex()), t.timeName().c_str(), why.c_str(),
             long(guards_.valid() ? guards_->goodIndex() : t.timeIndex()),
             good.c_str(), good.c_str(), fix.c_str()

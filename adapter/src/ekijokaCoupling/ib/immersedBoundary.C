@@ -259,6 +259,11 @@ void Foam::ekijoka::immersedBoundary::locateCells()
     const boundBox& meshBb = mesh_.bounds();
 
     const cellLocator& locator = cellLocator::New(mesh_);
+    // The probes' interpolation weights (cellPointWeight) use the mesh's tet
+    // base points, built on first use by a parallel exchange: build them on
+    // every rank here, not only on the ranks that have probes (a deadlock
+    // when a particle was on one rank only)
+    (void)mesh_.tetBasePtIs();
     DynamicList<label> candidates;
     forAll(cloud_.id, p)
     {
