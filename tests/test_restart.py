@@ -102,7 +102,7 @@ def relative(a, b):
 def test_stopped_and_restarted_run_continues_like_the_unstopped_one(tmp_path, foam_env, nprocs, xs, tol):
     """Positions 20 steps after the restart to 1e-10 relative on 1 and 2 ranks, also with a
     particle across the processor boundary (measured 4e-14 and 7e-14; that one was 5e-7
-    while the coupling state was written at writePrecision)."""
+    before the coupling state was written at 17 digits and the cell search changed)."""
     full = tank(tmp_path / "full", END, xs)
     run_solver(full.root, foam_env, nprocs=nprocs)
     part = tank(tmp_path / "part", STOP, xs)

@@ -18,6 +18,7 @@
     const volScalarField rAUp("rAUp", rhoRatio*rAU());
     surfaceScalarField rAUf("rAUf", fvc::interpolate(rAUp, "interpolate(rAU)"));
     volVectorField HbyA(constrainHbyA(rAU()*UEqn.H(), U, p_rgh));
+    if (ib.active())
     {
         ekijoka::stepTimes::scope tIb(coupling.times(), ekijoka::stepTimes::ib);
         ib.addForcing(HbyA, rAU());
@@ -70,6 +71,7 @@
             U = HbyA + rAUp*fvc::reconstruct((phig - p_rghEqn.flux())/rAUf);
             U.correctBoundaryConditions();
             fvOptions.correct(U);
+            if (ib.active())
             {
                 ekijoka::stepTimes::scope tIb(coupling.times(), ekijoka::stepTimes::ib);
                 ib.correct(U, rAU(), pimple.finalInnerIter());
