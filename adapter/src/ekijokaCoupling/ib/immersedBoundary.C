@@ -259,6 +259,12 @@ void Foam::ekijoka::immersedBoundary::locateCells()
     const boundBox& meshBb = mesh_.bounds();
 
     const cellLocator& locator = cellLocator::New(mesh_);
+    // cellPointWeight (the probes' weights) takes the mesh's tet base
+    // points, which the mesh finds on first use collectively (it syncs the
+    // processor faces): find them here on every rank, or a rank that has
+    // no probe of its own (a 2-rank ten Cate run at the start) hangs the
+    // ranks that have one
+    mesh_.tetBasePtIs();
     DynamicList<label> candidates;
     forAll(cloud_.id, p)
     {
