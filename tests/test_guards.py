@@ -148,7 +148,7 @@ def test_particle_leaving_the_mesh_stops_with_the_last_good_state(tmp_path, foam
 
 def light_particle(root, virtual_mass):
     """SG 0.3 disk (d/h 6) released in 2D water: the explicit load of a light particle
-    diverges without the virtual-mass term (immersedBoundary.H)."""
+    diverges without the virtual-mass term (loadModel.H)."""
     w, t, n = 0.06, 0.025, 18
     deck = deck_header((0, 0, 0), (w, w, t), gravity=(0, -1, 0), periodic="f f p") \
         + f"create_atoms 1 single 0.03 0.03 {t / 2} units box\nset atom 1 diameter 0.02 density 300\n" \

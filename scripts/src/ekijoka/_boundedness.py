@@ -103,7 +103,7 @@ def read_log(path) -> LogHistory:
 # ---------------------------------------------------------------- fields and particles
 
 def solid_fraction(centres, particles, h, width=1.0, thickness=None):
-    """The solid density function phiS of immersedBoundary.C (linear over `width` cells
+    """The solid density function phiS of ib/solidFraction (linear over `width` cells
     on either side of the surface, centred so that it holds the particle's volume; in 2D a
     disk of the mesh thickness), for a time at which the solver has not written it (0)."""
     phi = np.zeros(len(centres))

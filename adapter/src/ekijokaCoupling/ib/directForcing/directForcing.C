@@ -1,0 +1,149 @@
+#include "directForcing.H"
+
+
+Foam::ekijoka::directForcing::directForcing
+(
+    const particleStencils& stencils,
+    const bool active
+)
+:
+    stencils_(stencils),
+    f_
+    (
+        IOobject
+        (
+            // read on a restart: the forcing of the last step starts the
+            // first pressure corrector of the next one
+            "fIb", stencils.mesh().time().timeName(), stencils.mesh(),
+            active ? IOobject::READ_IF_PRESENT : IOobject::NO_READ,
+            active ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+        ),
+        stencils.mesh(), dimensionedVector(dimForce/dimVolume, Zero)
+    ),
+    Utarget_
+    (
+        IOobject("Utarget", stencils.mesh().time().timeName(), stencils.mesh()),
+        stencils.mesh(), dimensionedVector(dimVelocity, Zero)
+    ),
+    lastSlip_(0)
+{}
+
+
+void Foam::ekijoka::directForcing::update()
+{
+    // Forcing stops where a cell has left every forcing band
+    for (const label c : stencils_.previousForcingCells())
+    {
+        if (!stencils_.forced(c)) f_[c] = Zero;
+    }
+}
+
+
+void Foam::ekijoka::directForcing::startParticles(volVectorField& U) const
+{
+    // Without this, the first step's forcing would bring the fluid inside
+    // from the flow's velocity to the particle's in one step, and the part
+    // of that impulse the inner momentum does not weigh in (the forced
+    // cells where phiS < 1) would kick the particle: a sphere placed at rest
+    // in a shear flow spun at 0.3 rate/2 after one step, a disk spinning in
+    // water at rest lost 60 % of its spin (37 % with this: the forced band
+    // outside the surface is still set in motion at once).
+    const vectorField& C = stencils_.mesh().C();
+    const particleCloud& cloud = stencils_.cloud();
+    for (const label c : stencils_.cells())
+    {
+        if (stencils_.distance(c) > 0) continue;
+        const label p = stencils_.nearest(c);
+        U[c] = cloud.velocity[p]
+          + (cloud.omega[p] ^ stencils_.relative(C[c] - cloud.position[p]));
+    }
+    U.correctBoundaryConditions();
+}
+
+
+void Foam::ekijoka::directForcing::addForcing
+(
+    volVectorField& HbyA,
+    const volScalarField& rAU
+) const
+{
+    // f is zero outside the forcing cells (update clears it there)
+    for (const label c : stencils_.forcingCells())
+    {
+        HbyA[c] += rAU[c]*f_[c];
+    }
+    // A processor face interpolates HbyA between this rank's cell and the
+    // copy of the neighbour's cell held in the patch: refresh the copy, or
+    // the flux through the face misses the forcing on the other side. Only
+    // the coupled patches: the others hold constrainHbyA's wall values.
+    volVectorField::Boundary& bf = HbyA.boundaryFieldRef();
+    const auto comms = Pstream::commsTypes::nonBlocking;
+    const label nReq = Pstream::nRequests();
+    forAll(bf, patchi)
+    {
+        if (bf[patchi].coupled()) bf[patchi].initEvaluate(comms);
+    }
+    if (Pstream::parRun()) Pstream::waitRequests(nReq);
+    forAll(bf, patchi)
+    {
+        if (bf[patchi].coupled()) bf[patchi].evaluate(comms);
+    }
+}
+
+
+void Foam::ekijoka::directForcing::computeTargets(const volVectorField& U)
+{
+    vectorField uProbe;
+    boolList found;
+    stencils_.probeVelocities(U, uProbe, found);
+
+    const vectorField& C = stencils_.mesh().C();
+    const particleCloud& cloud = stencils_.cloud();
+    const scalar l = stencils_.probe()*stencils_.cellSize();
+    const DynamicList<label>& forcing = stencils_.forcingCells();
+    forAll(forcing, i)
+    {
+        const label c = forcing[i];
+        const label p = stencils_.nearest(c);
+        const vector& vp = cloud.velocity[p];
+        const vector& w = cloud.omega[p];
+        const vector r = stencils_.relative(C[c] - cloud.position[p]);
+        const scalar d = stencils_.distance(c);
+        if (d <= 0)
+        {
+            Utarget_[c] = vp + (w ^ r);
+            continue;
+        }
+        const vector n = r/mag(r);
+        const vector us = vp + (w ^ (stencils_.fluidRadius(p)*n));
+        // a probe outside the mesh: the surface velocity
+        const vector u = found[i] ? uProbe[i] : us;
+        Utarget_[c] = us + (d/l)*(u - us);
+    }
+}
+
+
+void Foam::ekijoka::directForcing::correct
+(
+    volVectorField& U,
+    const volScalarField& rAU,
+    const bool final
+)
+{
+    computeTargets(U);
+    scalar slip = 0;
+    for (const label c : stencils_.forcingCells())
+    {
+        const vector du = Utarget_[c] - U[c];
+        slip = max(slip, mag(du));
+        f_[c] += du/rAU[c];
+        if (final) U[c] = Utarget_[c];
+    }
+    if (final)
+    {
+        // what the last projection left of the no-slip condition, before
+        // the forcing cells are set to their targets
+        lastSlip_ = returnReduce(slip, maxOp<scalar>());
+        U.correctBoundaryConditions();
+    }
+}

@@ -1,0 +1,133 @@
+#include "momentumExchange.H"
+#include "addToRunTimeSelectionTable.H"
+#include "inputError.H"
+
+namespace Foam
+{
+namespace ekijoka
+{
+namespace loadModels
+{
+    defineTypeNameAndDebug(momentumExchange, 0);
+    addToRunTimeSelectionTable(loadModel, momentumExchange, dictionary);
+}
+}
+}
+
+
+Foam::ekijoka::loadModels::momentumExchange::momentumExchange
+(
+    const dictionary& dict,
+    const fileName& dictFile,
+    const particleStencils& stencils,
+    const solidFraction& solid,
+    const directForcing& forcing
+)
+:
+    loadModel(dict, dictFile, stencils, solid, forcing)
+{}
+
+
+void Foam::ekijoka::loadModels::momentumExchange::innerMomentum
+(
+    const volScalarField& rho,
+    const volVectorField& U,
+    vectorField& P,
+    vectorField& L
+) const
+{
+    const particleCloud& cloud = stencils_.cloud();
+    P.setSize(cloud.size());
+    L.setSize(cloud.size());
+    P = Zero;
+    L = Zero;
+    const vectorField& C = stencils_.mesh().C();
+    const scalarField& V = stencils_.mesh().V();
+    for (const label c : stencils_.cells())
+    {
+        const label p = stencils_.nearest(c);
+        const vector m = solid_.innerDensity(c, rho)*U[c]*V[c];
+        P[p] += m;
+        L[p] += stencils_.relative(C[c] - cloud.position[p]) ^ m;
+    }
+}
+
+
+void Foam::ekijoka::loadModels::momentumExchange::startModel
+(
+    const volScalarField& rho,
+    const volVectorField& U
+)
+{
+    innerMomentum(rho, U, momentum0_, angMomentum0_);
+}
+
+
+void Foam::ekijoka::loadModels::momentumExchange::stepLoad
+(
+    const volScalarField& rho,
+    const volVectorField& U,
+    const volScalarField& p,
+    const volScalarField& mu,
+    const vector& g,
+    vectorField& F,
+    vectorField& T
+)
+{
+    const scalar dt = stencils_.mesh().time().deltaTValue();
+    const vectorField& C = stencils_.mesh().C();
+    const scalarField& V = stencils_.mesh().V();
+    const particleCloud& cloud = stencils_.cloud();
+    const volVectorField& f = forcing_.f();
+    const volScalarField& phiS = solid_.phiS();
+    const DynamicList<label>& cells = stencils_.cells();
+
+    vectorField P, L;
+    innerMomentum(rho, U, P, L);
+    forAll(cells, i)
+    {
+        const label c = cells[i];
+        const label k = stencils_.nearest(c);
+        const vector r = stencils_.relative(C[c] - cloud.position[k]);
+        // with solidMixture the pressure step accelerates a mixture of
+        // density rhoP = mixRatio rho: the forcing acts on it as mixRatio f
+        const scalar ratio = solid_.mixRatio(i);
+        const vector fc = -ratio*f[c]*V[c] - phiS[c]*rho[c]*V[c]*g;
+        F[k] += fc;
+        T[k] += r ^ fc;
+    }
+    F += (P - momentum0_)/dt;
+    T += (L - angMomentum0_)/dt;
+    momentum0_ = P;
+    angMomentum0_ = L;
+}
+
+
+void Foam::ekijoka::loadModels::momentumExchange::saveState
+(
+    carriedLoadState& s
+) const
+{
+    loadModel::saveState(s);
+    s.momentum = momentum0_;
+    s.angularMomentum = angMomentum0_;
+}
+
+
+void Foam::ekijoka::loadModels::momentumExchange::readState(const dictionary& d)
+{
+    loadModel::readState(d);
+    momentum0_ = d.get<vectorField>("momentum");
+    angMomentum0_ = d.get<vectorField>("angularMomentum");
+    if (momentum0_.size() != d.get<labelList>("ids").size())
+    {
+        // surfaceTraction carries no inner momentum
+        inputError
+        (
+            d.topDict().name(), "immersedBoundary.momentum",
+            "has no inner momentum for the particles (the state was written "
+            "with another force method)",
+            "restart with the force of the run that wrote it, or start anew"
+        );
+    }
+}
