@@ -18,6 +18,9 @@ def add_parser(sub):
     p.add_argument("--slice", type=float, metavar="Z",
                    help="3D runs: the plane z = Z shown (default: the mesh's mid-depth)")
     p.add_argument("--out", help="the PNG (default CASE_DIR/plots/snapshots.png)")
+    p.add_argument("--window", type=float, nargs=4, metavar=("X0", "X1", "Y0", "Y1"),
+                   help="show only this part of the x-y plane [m] (a large tank's grains are "
+                        "specks otherwise)")
 
 
 def slice_cells(centres, z=None):
@@ -66,6 +69,8 @@ def run(args):
     cols = min(3, len(pick))
     rows = -(-len(pick) // cols)
     xy = centres[cells]
+    if args.window and args.window[0] >= args.window[1] or args.window and args.window[2] >= args.window[3]:
+        raise EkijokaError(f"--window {' '.join(map(str, args.window))}: give X0 < X1 and Y0 < Y1")
     fig, axes = plt.subplots(rows, cols, figsize=(4 * cols, 4 * rows), squeeze=False)
     for ax, i in zip(axes.flat, pick):
         t, path = times[i]
@@ -80,8 +85,8 @@ def run(args):
                 [Circle(c, ri) for c, ri in zip(zip(x[~cut], y[~cut]), r[~cut])],
                 facecolor="none", edgecolor="#b5651d", linewidth=0.6, linestyle="--"))
         where = "" if z is None else f", slice z = {z:g} m"
-        ax.set(title=f"t = {t:g} s{where}", aspect="equal",
-               xlim=(xy[:, 0].min(), xy[:, 0].max()), ylim=(xy[:, 1].min(), xy[:, 1].max()))
+        x0, x1, y0, y1 = args.window or (xy[:, 0].min(), xy[:, 0].max(), xy[:, 1].min(), xy[:, 1].max())
+        ax.set(title=f"t = {t:g} s{where}", aspect="equal", xlim=(x0, x1), ylim=(y0, y1))
     for ax in axes.flat[len(pick):]:
         ax.axis("off")
     fig.tight_layout()
