@@ -72,6 +72,6 @@ def test_methods_run_the_dambreak(stock, tmp_path, foam_env, method):
     v = volumes(case)
     drift = np.abs(v - v[0]).max() / v[0]
     print(f"damBreak {method}: alpha in [{alpha.min():.1e}, 1 + {alpha.max() - 1:.1e}], volume drift {drift:.1e}")
-    # No water reaches the open top by END, so the volume is kept: to the pressure
-    # solver's tolerance for the conservative ones, to 0.1 % for CULtangent
-    assert drift < 1e-3 if method == "CULtangent" else drift < 1e-6, drift
+    # No water reaches the open top by END, so the volume is kept, to the pressure
+    # solver's tolerance (all three are conservative)
+    assert drift < 1e-6, drift

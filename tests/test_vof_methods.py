@@ -1,7 +1,9 @@
 """The volume-fraction methods of the vofAdvection library, in vofAdvectionFoam with a
 prescribed divergence-free flow (stream-function fluxes, closed box): each keeps the
-water volume and stays in [0, 1], the tangent variant is sharper than plain CUL, the
-CUL methods give the same field on 2 ranks, and bad input is one line."""
+water volume and stays in [0, 1], the tangent (THINC) variant is sharper than plain CUL,
+the CUL methods give the same field on 2 ranks, and bad input is one line. CULtangent's
+own checks (volume and bounds to 1e-12, convergence, 3-D, dam break) are in
+test_vof_thinc.py."""
 import numpy as np
 import pytest
 
@@ -29,9 +31,6 @@ def runs(tmp_path_factory, foam_env):
         case = vortex(root / method, method)
         case.run(env=foam_env)
         out[method] = case
-    case = vortex(root / "noCorrection", "CULtangent", extra="volumeCorrection no;")
-    case.run(env=foam_env)
-    out["CULtangent (no correction)"] = case
     return out
 
 
@@ -41,23 +40,15 @@ def test_volume_is_kept(runs, method):
     drift = np.abs(rec["volume"] - rec["volume"][0]).max() / rec["volume"][0]
     # The flux is divergence-free to round-off, so the conservative methods keep the
     # volume to round-off (observed <= 1e-10, isoAdvector's own tolerances 1e-8 on the
-    # face cut); CULtangent is kept by its correction, to 0.1 % as stated (observed ~1e-14)
+    # face cut; CULtangent's flux form ~3e-15)
     print(f"{method}: volume drift {drift:.1e}")
-    assert drift < (1e-3 if method == "CULtangent" else 1e-10), drift
+    assert drift < 1e-10, drift
     # ... and the shape did move (the test is not of a field at rest)
     moved = np.abs(runs[method].alpha() - area_fractions(RIDER_KOTHE.shape, N)).sum() / N**2
     assert moved > 5e-3, moved
 
 
-def test_tangent_needs_its_correction(runs):
-    rec = runs["CULtangent (no correction)"].record()
-    drift = np.abs(rec["volume"] - rec["volume"][0]).max() / rec["volume"][0]
-    # Without it the transformed update loses volume (thin features, clipping)
-    print(f"CULtangent without correction: volume drift {drift:.1e}")
-    assert drift > 1e-3, drift
-
-
-@pytest.mark.parametrize("method", METHODS + ("CULtangent (no correction)",))
+@pytest.mark.parametrize("method", METHODS)
 def test_alpha_stays_bounded(runs, method):
     rec = runs[method].record()
     print(f"{method}: alpha in [{rec['min'].min():.1e}, 1 + {rec['max'].max() - 1:.1e}]")
@@ -75,8 +66,8 @@ def test_tangent_is_sharper_than_cul(runs):
 
 @pytest.mark.parametrize("method", ("CUL", "CULtangent"))
 def test_two_ranks_match_serial(runs, tmp_path, foam_env, method):
-    # x-split: the sweeps, the CUL stencil and the volume correction's global sums
-    # cross the processor boundary in the middle of the vortex
+    # x-split: the sweeps, the CUL stencil, CULtangent's upwind profiles and outflow
+    # limiter cross the processor boundary in the middle of the vortex
     case = vortex(tmp_path / method, method)
     case.run(env=foam_env, nprocs=2)
     serial = runs[method].alpha()
@@ -94,7 +85,8 @@ def _error_line(proc):
 @pytest.mark.parametrize("method, extra, words", [
     ("CULL", "", ("solvers.alpha.water.method", "unknown method 'CULL'", "CULtangent")),
     ("CUL", "volumeCorection no;", ("solvers.alpha.water.volumeCorection", "unknown key")),
-    ("CULtangent", "epsilon 0.7;", ("solvers.alpha.water.epsilon", "(0, 0.5)")),
+    ("CULtangent", "epsilon 0.7;", ("solvers.alpha.water.epsilon", "(1e-12, 0.5)")),
+    ("CULtangent", "beta -1;", ("solvers.alpha.water.beta", "(0, 1000)")),
 ])
 def test_bad_input_is_one_line(tmp_path, foam_env, method, extra, words):
     import subprocess

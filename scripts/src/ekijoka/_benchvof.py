@@ -22,18 +22,16 @@ from ._vofcase import BENCHMARKS, METHODS, VofCase, area_fractions, interface_th
 
 MESHES = (32, 64, 128)
 COURANT = 0.5
-# CULtangent without its volume correction: shows the drift the correction removes and
-# what the correction costs
-VARIANTS = {"CULtangent (no correction)": ("CULtangent", "volumeCorrection no;")}
 
 
-def run_one(root, bench, n, method, env=None):
-    base, extra = VARIANTS.get(method, (method, ""))
+def run_one(root, bench, n, method, env=None, extra_keys=""):
+    """One method on one mesh; extra_keys: more entries for the alpha solver dictionary
+    (e.g. "beta 3.5;")."""
     h = 1.0 / n
     steps = int(np.ceil(bench.end_time * bench.max_speed / (COURANT * h)))
     dt = bench.end_time / steps
-    case = VofCase(root, n=n, method=base, velocity=bench.velocity, delta_t=dt, steps=steps,
-                   write_times=bench.write_times, extra_keys=extra)
+    case = VofCase(root, n=n, method=method, velocity=bench.velocity, delta_t=dt, steps=steps,
+                   write_times=bench.write_times, extra_keys=extra_keys)
     alpha0 = area_fractions(bench.shape, n)
     case.write(alpha0)
     wall = case.run(env=env)
@@ -53,7 +51,7 @@ def run_one(root, bench, n, method, env=None):
     return row, shapes
 
 
-def run_benchmark(outdir, meshes=MESHES, methods=METHODS + tuple(VARIANTS), benchmarks=None,
+def run_benchmark(outdir, meshes=MESHES, methods=METHODS, benchmarks=None,
                   env=None, keep_cases=False, log=print):
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)

@@ -22,16 +22,13 @@ REFERENCE = "MartinMoyce1952_surge_front_n2eq2_a2p25in_PySPH.csv"
 # Volume-fraction methods: the fvSolution entries that select them in interIbDemFoam. MULES
 # is interFoam's own alpha step (no `method`: the solver is interFoam step for step); the
 # others are the vofAdvection library's. bounded: alpha stays in [0, 1]; conservative: the
-# water volume is kept (CULtangent by its volume correction).
+# water volume is kept.
 def _method(name, **kw):
     sol = {"solvers/alpha.water.*/method": name} if name != "MULES" else {}
     return dict(solver="interIbDemFoam", fvSolution=sol, bounded=True, conservative=True, **kw)
 
 
 METHODS = {name: _method(name) for name in ("MULES", "isoAdvector", "CUL", "CULtangent")}
-METHODS["CULtangent-uncorrected"] = dict(
-    _method("CULtangent"), conservative=False,
-    fvSolution={"solvers/alpha.water.*/method": "CULtangent", "solvers/alpha.water.*/volumeCorrection": "no"})
 
 
 def reference(root=None):

@@ -86,8 +86,9 @@ BENCHMARKS = {b.name: b for b in (ZALESAK, RIDER_KOTHE)}
 
 @dataclass
 class VofCase:
-    """A unit square n x n (one cell thick, z empty), walls of type patch with
-    zero-gradient alpha, advected by vofAdvectionFoam."""
+    """A unit square n x n (one cell thick, z empty; or `layers` cells thick, a 3-D
+    mesh with zero-gradient front and back), walls of type patch with zero-gradient
+    alpha, advected by vofAdvectionFoam."""
 
     root: Path
     n: int = 32
@@ -98,22 +99,26 @@ class VofCase:
     write_times: tuple = ()
     extra_keys: str = ""
     decomposition: tuple = (2, 1, 1)
+    layers: int = 1
 
     @property
     def n_cells(self):
-        return self.n * self.n
+        return self.n * self.n * self.layers
 
     def write(self, alpha0):
+        """alpha0: one value per cell of a layer (repeated in every layer)."""
         r = Path(self.root)
         if r.exists():
             shutil.rmtree(r)
         h = 1.0 / self.n
+        z = h * self.layers
+        front = "empty" if self.layers == 1 else "patch"
         _foam_file(r / "system/blockMeshDict", f"""scale 1;
-vertices ((0 0 0) (1 0 0) (1 1 0) (0 1 0) (0 0 {h!r}) (1 0 {h!r}) (1 1 {h!r}) (0 1 {h!r}));
-blocks (hex (0 1 2 3 4 5 6 7) ({self.n} {self.n} 1) simpleGrading (1 1 1));
+vertices ((0 0 0) (1 0 0) (1 1 0) (0 1 0) (0 0 {z!r}) (1 0 {z!r}) (1 1 {z!r}) (0 1 {z!r}));
+blocks (hex (0 1 2 3 4 5 6 7) ({self.n} {self.n} {self.layers}) simpleGrading (1 1 1));
 boundary (
 walls {{ type patch; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2)); }}
-frontAndBack {{ type empty; faces ((0 3 2 1) (4 5 6 7)); }}
+frontAndBack {{ type {front}; faces ((0 3 2 1) (4 5 6 7)); }}
 );
 """)
         end = self.steps * self.delta_t
@@ -145,8 +150,9 @@ prescribedVelocity {{ {self.velocity} }}
         _foam_file(r / "system/decomposeParDict",
                    f"numberOfSubdomains {px * py * pz};\nmethod simple;\ncoeffs {{ n ({px} {py} {pz}); }}\n")
         _foam_file(r / "0/alpha.water", "dimensions [0 0 0 0 0 0 0];\ninternalField %s;\n"
-                   "boundaryField { walls { type zeroGradient; } frontAndBack { type empty; } }\n"
-                   % _scalar_list(alpha0), cls="volScalarField")
+                   "boundaryField { walls { type zeroGradient; } frontAndBack { type %s; } }\n"
+                   % (_scalar_list(np.tile(alpha0, self.layers)),
+                      "empty" if self.layers == 1 else "zeroGradient"), cls="volScalarField")
         return self
 
     def run(self, env=None, nprocs=1, timeout=3600):

@@ -5,12 +5,12 @@
 
 #include "CULtangentVof.H"
 #include "addToRunTimeSelectionTable.H"
-#include "zeroGradientFvPatchFields.H"
+#include "calculatedFvPatchFields.H"
 #include "emptyFvPatchFields.H"
-#include "inputError.H"
-#include "mathematicalConstants.H"
-#include "uncorrectedSnGrad.H"
+#include "volPointInterpolation.H"
 #include "fvcSurfaceIntegrate.H"
+#include "boundBox.H"
+#include "inputError.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -23,21 +23,29 @@ namespace Foam
 
 namespace
 {
-    // H's patches: alpha1's coupled (processor, cyclic) and empty ones, else
-    // zero-gradient, so that H at a wall or an outlet follows the cell
-    Foam::wordList tangentPatchTypes(const Foam::volScalarField& alpha1)
+    Foam::scalar readChecked
+    (
+        const Foam::dictionary& dict,
+        const Foam::word& key,
+        const Foam::scalar deflt,
+        const Foam::scalar lo,
+        const Foam::scalar hi,
+        const Foam::string& keyPath
+    )
     {
         using namespace Foam;
-        wordList types(alpha1.boundaryField().size());
-        forAll(types, patchi)
+        const scalar v = dict.getOrDefault<scalar>(key, deflt);
+        if (!(v > lo && v < hi))
         {
-            const fvPatchScalarField& pf = alpha1.boundaryField()[patchi];
-            types[patchi] =
-                pf.coupled() || isA<emptyFvPatchScalarField>(pf)
-              ? pf.type()
-              : zeroGradientFvPatchScalarField::typeName;
+            ekijoka::inputError
+            (
+                "system/fvSolution", keyPath,
+                "must be in (" + Foam::name(lo) + ", " + Foam::name(hi)
+              + "), got " + Foam::name(v),
+                "use e.g. " + key + " " + Foam::name(deflt) + ";"
+            );
         }
-        return types;
+        return v;
     }
 }
 
@@ -53,110 +61,181 @@ Foam::CULtangentVof::CULtangentVof
 )
 :
     CULvof(alpha1, phi, U, dict),
-    epsilon_(dict.getOrDefault<scalar>("epsilon", 0.01)),
-    volumeCorrection_(dict.getOrDefault<Switch>("volumeCorrection", true)),
-    H_
+    epsilon_
     (
-        IOobject
-        (
-            IOobject::groupName("H", alpha1.group()),
-            mesh_.time().timeName(),
-            mesh_
-        ),
+        readChecked(dict, "epsilon", 1e-6, 1e-12, 0.5, keyPath("epsilon"))
+    ),
+    profile_
+    (
+        mesh_.solutionD(),
+        readChecked(dict, "beta", 8, 0, 1e3, keyPath("beta")),
+        2   // Gauss points per tangential direction (3 gained < 2 % in E1)
+    ),
+    cellWidth_
+    (
+        IOobject("CULtangentCellWidth", mesh_.time().timeName(), mesh_),
+        mesh_,
+        dimensionedVector(dimLength, Zero),
+        reconstructionPatchTypes(alpha1)
+    ),
+    normal_
+    (
+        IOobject("CULtangentNormal", mesh_.time().timeName(), mesh_),
+        mesh_,
+        dimensionedVector(dimless, Zero),
+        reconstructionPatchTypes(alpha1)
+    ),
+    offset_
+    (
+        IOobject("CULtangentOffset", mesh_.time().timeName(), mesh_),
         mesh_,
         dimensionedScalar(dimless, Zero),
-        tangentPatchTypes(alpha1)
-    ),
-    alphaOut_(alpha1.size(), -1),  // no cell is as we left it: all from alpha
-    lastCorrection_(0)
+        reconstructionPatchTypes(alpha1)
+    )
 {
-    if (!(epsilon_ > 0 && epsilon_ < 0.5))
+    // Cell widths from the cells' bounding boxes (Cartesian cells)
+    vector solved(Zero);
+    for (direction d = 0; d < vector::nComponents; ++d)
     {
-        ekijoka::inputError
-        (
-            fileName(), keyPath("epsilon"),
-            "must be in (0, 0.5), got " + Foam::name(epsilon_),
-            "use e.g. epsilon 0.01;"
-        );
+        solved[d] = mesh_.solutionD()[d] == 1 ? 1 : 0;
     }
-    Info<< "vofAdvection: CULtangent epsilon " << epsilon_
-        << ", |H| <= " << gMax(mag(toH(scalarField(1, 1.0)))())
-        << ", volumeCorrection " << volumeCorrection_ << endl;
+    vectorField& width = cellWidth_.primitiveFieldRef();
+    forAll(width, celli)
+    {
+        const boundBox bb
+        (
+            mesh_.cells()[celli].points(mesh_.faces(), mesh_.points()),
+            false
+        );
+        width[celli] = cmptMultiply(bb.span(), solved);
+    }
+    cellWidth_.correctBoundaryConditions();
+
+    Info<< "vofAdvection: CULtangent (THINC fluxes in directional sweeps)"
+        << " beta " << profile_.beta() << ", epsilon " << epsilon_ << endl;
 }
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::tmp<Foam::scalarField> Foam::CULtangentVof::toH
+Foam::wordList Foam::CULtangentVof::reconstructionPatchTypes
 (
-    const scalarField& alpha
-) const
-{
-    const scalar delta = 0.5*epsilon_;
-    return tan
-    (
-        constant::mathematical::pi*(min(max(alpha, delta), 1 - delta) - 0.5)
-    );
-}
-
-
-Foam::tmp<Foam::scalarField> Foam::CULtangentVof::toAlpha
-(
-    const scalarField& H
+    const volScalarField& alpha1
 )
 {
-    return 0.5 + atan(H)/constant::mathematical::pi;
+    // alpha1's coupled (processor, cyclic) and empty patches, so that the
+    // upwind cell across a coupled face is seen; calculated elsewhere (not
+    // used)
+    wordList types(alpha1.boundaryField().size());
+    forAll(types, patchi)
+    {
+        const fvPatchScalarField& pf = alpha1.boundaryField()[patchi];
+        types[patchi] =
+            pf.coupled() || isA<emptyFvPatchScalarField>(pf)
+          ? pf.type()
+          : calculatedFvPatchScalarField::typeName;
+    }
+    return types;
 }
 
 
-void Foam::CULtangentVof::correctVolume(const scalar target)
+void Foam::CULtangentVof::reconstruct()
 {
-    const scalarField& V = mesh_.V().field();
-    scalarField& alpha = alpha1_.primitiveFieldRef();
-    const scalar tol = 1e-14*gSum(V);
+    // grad(alpha) from the vertex values: face value = mean of its points,
+    // then Gauss (Youngs' stencil on a uniform Cartesian mesh)
+    tmp<pointScalarField> tpa
+    (
+        volPointInterpolation::New(mesh_).interpolate(alpha1_)
+    );
+    const scalarField& pa = tpa().primitiveField();
+    const faceList& faces = mesh_.faces();
 
-    lastCorrection_ = 0;
-    for (label pass = 0; pass < 20; ++pass)
+    surfaceScalarField af
+    (
+        IOobject("CULtangentFaceAlpha", mesh_.time().timeName(), mesh_),
+        mesh_,
+        dimensionedScalar(dimless, Zero)
+    );
+    auto faceMean = [&](const label facei)
     {
-        const scalar dV = target - volume();
-        if (mag(dV) <= tol)
+        const face& f = faces[facei];
+        scalar s = 0;
+        forAll(f, i)
         {
-            break;
+            s += pa[f[i]];
         }
-        // The interface cells, weighted by alpha (1 - alpha); a step with
-        // no partial cell left: the band of cells that differ from a face
-        // neighbour, weighted by the room they have towards 1 or 0
-        scalarField w(alpha*(1 - alpha));
-        scalar sumWV = gSum(w*V);
-        if (sumWV <= VSMALL)
-        {
-            const scalarField band
-            (
-                pos
-                (
-                    fvc::surfaceSum
-                    (
-                        mag(fv::uncorrectedSnGrad<scalar>(mesh_).snGrad(alpha1_))
-                    )().primitiveField()
-                  - SMALL
-                )
-            );
-            w = dV > 0 ? band*(1 - alpha) : band*alpha;
-            sumWV = gSum(w*V);
-        }
-        if (sumWV <= VSMALL)
-        {
-            WarningInFunction
-                << "no interface cell: volume error " << dV
-                << " not corrected" << endl;
-            break;
-        }
-        // |k| <= 1 keeps alpha + k w within [0, 1]
-        const scalar k = max(min(dV/sumWV, 1.0), -1.0);
-        alpha += k*w;
-        alpha1_.correctBoundaryConditions();
-        lastCorrection_ += k*sumWV;
+        return s/f.size();
+    };
+    scalarField& afI = af.primitiveFieldRef();
+    forAll(afI, facei)
+    {
+        afI[facei] = faceMean(facei);
     }
+    forAll(af.boundaryField(), patchi)
+    {
+        fvsPatchScalarField& afp = af.boundaryFieldRef()[patchi];
+        const label start = mesh_.boundary()[patchi].start();
+        forAll(afp, i)
+        {
+            afp[i] = faceMean(start + i);
+        }
+    }
+    const vectorField grad
+    (
+        fvc::surfaceIntegrate(mesh_.Sf()*af)().primitiveField()
+    );
+
+    const scalarField& alpha = alpha1_.primitiveField();
+    const vectorField& width = cellWidth_.primitiveField();
+    vectorField& n = normal_.primitiveFieldRef();
+    scalarField& d = offset_.primitiveFieldRef();
+    forAll(n, celli)
+    {
+        n[celli] = Zero;
+        d[celli] = 0;
+        if (alpha[celli] > epsilon_ && alpha[celli] < 1 - epsilon_)
+        {
+            // The gradient in the cell's unit coordinates
+            const vector g(cmptMultiply(grad[celli], width[celli]));
+            const scalar magG = mag(g);
+            if (magG > 1e-14)
+            {
+                n[celli] = g/magG;
+                d[celli] = profile_.offset(n[celli], alpha[celli]);
+            }
+        }
+    }
+    normal_.correctBoundaryConditions();
+    offset_.correctBoundaryConditions();
+}
+
+
+Foam::scalar Foam::CULtangentVof::fluxFraction
+(
+    const scalar alpha,
+    const vector& n,
+    const scalar d,
+    const direction s,
+    const bool plusSide,
+    const scalar c
+) const
+{
+    scalar F = alpha*c;  // upwind: a pure cell, or no normal
+    if (magSqr(n) > 0.5)
+    {
+        vector lo(Zero), hi(vector::one);
+        if (plusSide)
+        {
+            lo[s] = max(1 - c, scalar(0));
+        }
+        else
+        {
+            hi[s] = min(c, scalar(1));
+        }
+        F = profile_.integral(n, d, lo, hi);
+    }
+    // Neither more water nor more air than the cell holds
+    return min(max(F, max(scalar(0), c - (1 - alpha))), min(alpha, c));
 }
 
 
@@ -164,70 +243,27 @@ void Foam::CULtangentVof::correctVolume(const scalar target)
 
 void Foam::CULtangentVof::advect()
 {
-    const scalar V0 = volume();
-    const scalar Hmax = 1/Foam::tan(0.5*constant::mathematical::pi*epsilon_);
-    scalarField& alpha = alpha1_.primitiveFieldRef();
-    scalarField& H = H_.primitiveFieldRef();
-
-    // H from alpha where alpha is not what the last step left
-    {
-        const scalarField Hnew(toH(alpha));
-        forAll(H, celli)
-        {
-            if (alpha[celli] != alphaOut_[celli])
-            {
-                H[celli] = Hnew[celli];
-            }
-        }
-        H_.correctBoundaryConditions();
-    }
+    // Weymouth & Yue's indicator at the start of the step, for all sweeps
+    const scalarField indicator(pos0(alpha1_.primitiveField() - 0.5));
+    const scalar deltaT = mesh_.time().deltaTValue();
 
     alphaPhi_ = dimensionedScalar(alphaPhi_.dimensions(), Zero);
     for (const label s : sweeps_.order())
     {
         const surfaceScalarField phiS(sweeps_.flux(phi_, s));
-        const scalarField Hs(H_.primitiveField());  // H before the sweep
-        const surfaceScalarField Hf(sweep(H_, phiS, "CUL", Hs));
-        alphaPhi_ += phiS*(0.5 + atan(Hf)/constant::mathematical::pi);
+        reconstruct();
+        tmp<surfaceScalarField> tflux(sweepFlux(phiS));
+        limitOutflow(phiS, tflux.ref());
+
+        alpha1_.primitiveFieldRef() -=
+            deltaT
+           *(
+                fvc::surfaceIntegrate(tflux())().primitiveField()
+              - indicator*fvc::surfaceIntegrate(phiS)().primitiveField()
+            );
+        alpha1_.correctBoundaryConditions();
+        alphaPhi_ += tflux();
     }
-
-    // Clip H to its bound; alpha from H, 0 or 1 where H is at the bound
-    H = max(min(H, Hmax), -Hmax);
-    H_.correctBoundaryConditions();
-    alpha = toAlpha(H);
-    alpha *= pos(H + Hmax*(1 - 1e-12));
-    alpha = max(alpha, pos0(H - Hmax*(1 - 1e-12)));
-    alpha1_.correctBoundaryConditions();
-
-    if (volumeCorrection_)
-    {
-        // What entered through the (non-coupled) boundaries stays
-        scalar boundaryOut = 0;
-        forAll(alphaPhi_.boundaryField(), patchi)
-        {
-            if (!alphaPhi_.boundaryField()[patchi].coupled())
-            {
-                boundaryOut += sum(alphaPhi_.boundaryField()[patchi]);
-            }
-        }
-        reduce(boundaryOut, sumOp<scalar>());
-
-        const scalarField before(alpha);
-        correctVolume(V0 - mesh_.time().deltaTValue()*boundaryOut);
-
-        // The corrected cells carry on from their new alpha
-        const scalarField Hnew(toH(alpha));
-        forAll(H, celli)
-        {
-            if (alpha[celli] != before[celli])
-            {
-                H[celli] = Hnew[celli];
-            }
-        }
-        H_.correctBoundaryConditions();
-    }
-
-    alphaOut_ = alpha;
 }
 
 

@@ -6,66 +6,104 @@ Class
     Foam::CULtangentVof
 
 Description
-    vofAdvection method CULtangent: the seed's sharp interface. alpha is
-    mapped to H = tan(pi (alpha_c - 1/2)), alpha_c = alpha clipped to
-    [delta, 1 - delta] with delta = epsilon/2 (so |H| <= cot(pi epsilon/2),
-    63.7 for epsilon = 0.01; Yabe & Xiao 1993, J. Phys. Soc. Jpn 62:2537).
-    H obeys the advective equation dH/dt + U & grad(H) = 0; it is advanced
-    with plain CUL (unlimited: H is smooth where alpha is a tanh-like
-    profile, which is why the interface stays sharp) in directional sweeps,
+    vofAdvection method CULtangent: the seed's sharp tangent (tanh-family)
+    interface, made conservative. Each face flux is the volume that the
+    upwind cell's tanh profile (multi-dimensional THINC) puts through the
+    face in the step, on CUL's directional sweeps with Weymouth & Yue's
+    dilatation term, so that every sweep is conservative and bounded.
 
-        H <- H - deltaT [div(phi_s, H) - H div(phi_s)]   (H before the sweep),
+    Why THINC and not the tangent transformation: advecting H = tan(pi
+    (alpha - 1/2)) with CUL is sharp because an arctan-like profile maps to
+    a linear H, but it is not conservative (bench-vof: 1-10 % of Zalesak's
+    disk and up to 91 % of the vortex's lost), and the volume correction of
+    the previous version of this class kept the volume by changing the
+    interface cells' alpha and lost the shape (Zalesak E1 0.11 on every
+    mesh). A correction that moves volume along the normal would still
+    have to put back losses of that size every run. THINC keeps the same
+    family of profile (a tanh across the interface) but uses it only to
+    decide how much of each cell's volume crosses each face: the update is
+    in flux form, so nothing has to be put back.
 
-    then |H| is clipped to cot(pi epsilon/2) and alpha = 1/2 + atan(H)/pi.
+    Per sweep s (faces normal to one axis, see directionalSweeps):
+      1. Reconstruction, in each interface cell (epsilon < alpha <
+         1 - epsilon): the unit normal n = grad(alpha)/|grad(alpha)| in the
+         cell's unit coordinates X in [0, 1]^D, grad(alpha) from the vertex
+         values (volPointInterpolation, then face means and Gauss: Youngs'
+         3x3(x3) stencil on a uniform mesh), and the planar profile
+             H(X) = 1/2 [1 + tanh(beta (n . (X - 1/2) + d))],
+         d such that the cell average of H is alpha (tanhProfile.H). Along
+         an axis-aligned normal this is the 1-D THINC of METHODS.md section
+         2 with x~ = 1/2 - d; for an oblique one it is the profile of
+         Ii et al.'s MTHINC (2012, JCP 231:2328), not a 1-D tanh per
+         direction, which is what keeps corners and oblique lines.
+      2. Flux: through a face with flux phi_f, the upwind cell C (width h_s
+         along s) sends the part of its profile in the slab of thickness
+         c = |phi_f| deltaT/(|S_f| h_s) next to the face,
+             F_f = integral of H over that slab (unit coordinates),
+         clipped to [max(0, c - (1 - alpha_C)), min(alpha_C, c)] (no more
+         water and no more air than C holds). Cells that are not interface
+         cells (pure, or no gradient: a lone droplet cell) send alpha_C c,
+         i.e. upwind. alphaPhi_f = sign(phi_f) F_f V_C/deltaT.
+         A cell with outflow through both of its faces of the sweep (a
+         diverging phi_s) could still send more water, or air, than it
+         holds, as the slabs along a non-analytic direction have other
+         quadrature points than the cell's integral that fixed d (without
+         the limiter alpha reached -2e-10 in the dam break). Its outflows
+         are then scaled down together to what it holds
+         (CULtangentVofFluxes.C); each face keeps one flux.
+      3. Update (Weymouth & Yue 2010, JCP 229:2853):
+             alpha <- alpha - deltaT [div(alphaPhi_s) - c^n div(phi_s)],
+         c^n = 1 where alpha >= 1/2 at the start of the step, the same in
+         all sweeps; the sweep order alternates every step (x y z, z y x).
 
-    H is the state: it is kept from step to step, and recomputed from alpha
-    only in cells where alpha was changed from outside (a PIMPLE iteration
-    resetting alpha, the first step) or by the volume correction. Mapping
-    the sharp alpha back and forth every step instead would lose the small
-    values at the leading edge of a moving step and freeze the interface
-    at low Courant numbers.
+    Properties:
+      - conservative: one flux per face, and the dilatation terms add up to
+        c^n div(phi) over the sweeps, zero for a divergence-free phi
+        (round-off with a stream-function flux, the pressure tolerance in
+        a solver);
+      - bounded: the clipping and the outflow limiter keep a cell from
+        giving more than it has; what it receives is bounded by Weymouth &
+        Yue's condition, face Courant number <= 1/2 per direction: keep
+        maxAlphaCo <= 0.5. Observed: alpha within 3e-20 of [0, 1] in every
+        bench-vof run (Courant 0.5) and in the dam break (printed Courant
+        up to 0.63);
+      - consistent: alphaPhi is the flux that changed alpha, so rhoPhi is
+        the mass flux of the step;
+      - sharp: 0.12 < alpha < 0.88 over 2/beta cell widths along the
+        normal; with beta 8 the band 0.01 < alpha < 0.99 is 1.0-1.5 cells
+        per cell of interface length.
 
-    Clipping: where |H| reaches its bound, alpha is set to 0 or 1 (it is
-    within epsilon/2 of them); elsewhere alpha keeps its value from H.
+    beta: larger is sharper. In bench-vof on 64^2, beta 3.5 (Xiao's 1-D
+    value) gave 14 % (Zalesak) and 15 % (vortex) more E1 than beta 8;
+    beta 20 gave 3 % more on Zalesak and 14 % less on the vortex (on 128^2:
+    +2 % and -2 %). Three Gauss points instead of two changed E1 by < 2 %.
+    epsilon only sets which cells count as pure: 1e-10 and 1e-3 gave the
+    E1 of 1e-6 within 2 %.
 
-    Volume correction (volumeCorrection yes, default). The transformed
-    update is not conservative (thin features lose volume, the clipping
-    adds or removes some). After each step the volume is put back to
-    V* = V^n - deltaT sum_boundary(alphaPhi): the difference dV = V* - V is
-    spread over the interface cells in proportion to w = alpha (1 - alpha),
-    alpha += k w with k = dV/sum(w V): the partial cells fill or drain, which
-    moves the interface a little along its normal where it is, and the pure
-    cells are left alone. |k| <= 1 keeps alpha in [0, 1]; a larger k is
-    applied in up to 20 passes. If no partial cell is left (a sharp step),
-    the band of cells that differ from a face neighbour takes it, in
-    proportion to its room (1 - alpha to add, alpha to remove). H is then
-    recomputed in the corrected cells. Cost: O(cells) and two global sums
-    per pass (measured in the README). With no band at all (all
-    0 or all 1) nothing can be corrected and a warning is printed.
-
-    alphaPhi (for rhoPhi) is the flux of the face value 1/2 + atan(H_f)/pi,
-    with H_f the CUL face value of H in each sweep. It is not the flux that
-    changed alpha, so rho and rhoPhi are not exactly consistent
-    (METHODS.md §2); a solver adds interFoam's continuity-error term.
+    Needs a Cartesian (blockMesh box) mesh, like CUL. Processor and cyclic
+    patches are followed (the upwind cell's profile is taken from across
+    the patch); at other patches inflow takes the boundary value of alpha.
 
 Usage
     \verbatim
     "alpha.water.*"
     {
-        method            CULtangent;
-        epsilon           0.01;       // clip width
-        volumeCorrection  yes;
+        method    CULtangent;
+        beta      8;          // sharpness of the tanh profile
+        epsilon   1e-6;       // pure-cell tolerance
     }
     \endverbatim
 
     \table
-        Property         | Description                     | Type   | Required | Default
-        epsilon          | clip width (0 < epsilon < 0.5)  | scalar | no       | 0.01
-        volumeCorrection | restore the volume each step    | Switch | no       | yes
+        Property | Description                              | Type   | Required | Default
+        beta     | tanh sharpness per cell width, 0 < beta < 1000 | scalar | no | 8
+        epsilon  | reconstruct where epsilon < alpha < 1 - epsilon, 1e-12 < epsilon < 0.5 | scalar | no | 1e-6
     \endtable
 
 SourceFiles
     CULtangentVof.C
+    CULtangentVofFluxes.C
+    tanhProfile.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -73,7 +111,7 @@ SourceFiles
 #define CULtangentVof_H
 
 #include "CULvof.H"
-#include "Switch.H"
+#include "tanhProfile.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -88,28 +126,50 @@ class CULtangentVof
 
         scalar epsilon_;
 
-        Switch volumeCorrection_;
+        tanhProfile profile_;
 
-        //- The transformed field (alpha1's patch types), kept between steps
-        volScalarField H_;
+        //- Cell widths along x, y, z (0 along an empty direction)
+        volVectorField cellWidth_;
 
-        //- alpha1 as the last advect() left it (to see outside changes)
-        scalarField alphaOut_;
+        //- Unit normal in cell coordinates (zero: not an interface cell)
+        volVectorField normal_;
 
-        //- Volume added by the last correction (diagnostics)
-        scalar lastCorrection_;
+        //- Offset d of the profile
+        volScalarField offset_;
 
 
     // Private Member Functions
 
-        //- H = tan(pi (clip(alpha) - 1/2))
-        tmp<scalarField> toH(const scalarField& alpha) const;
+        //- Patch types of the reconstruction fields: alpha1's coupled and
+        //  empty ones, calculated elsewhere
+        static wordList reconstructionPatchTypes(const volScalarField& alpha1);
 
-        //- alpha = 1/2 + atan(H)/pi
-        static tmp<scalarField> toAlpha(const scalarField& H);
+        //- Normals and offsets from the current alpha
+        void reconstruct();
 
-        //- Put the volume back to target (see Description)
-        void correctVolume(const scalar target);
+        //- Volume fraction F (of the upwind cell) through a face: the
+        //  cell's alpha, normal and offset, the sweep axis s, whether the
+        //  face is on the cell's + side along s, the slab thickness c
+        scalar fluxFraction
+        (
+            const scalar alpha,
+            const vector& n,
+            const scalar d,
+            const direction s,
+            const bool plusSide,
+            const scalar c
+        ) const;
+
+        //- alphaPhi of one sweep with flux phiS
+        tmp<surfaceScalarField> sweepFlux(const surfaceScalarField& phiS) const;
+
+        //- Scale a cell's outflows of the sweep down where together they
+        //  would take more water (or air) than the cell holds
+        void limitOutflow
+        (
+            const surfaceScalarField& phiS,
+            surfaceScalarField& flux
+        ) const;
 
 
 public:
@@ -130,12 +190,7 @@ public:
 
     virtual bool conservative() const
     {
-        return volumeCorrection_;
-    }
-
-    scalar lastCorrection() const
-    {
-        return lastCorrection_;
+        return true;
     }
 };
 

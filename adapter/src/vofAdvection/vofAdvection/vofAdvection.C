@@ -36,8 +36,8 @@ const Foam::wordList& Foam::vofAdvection::commonKeys()
         "nAlphaBounds", "isoFaceTol", "surfCellTol", "gradAlphaNormal",
         "writeIsoFaces", "snapTol", "clip", "writeSurfCells",
         "writeBoundedCells",
-        // CUL, CULtangent
-        "epsilon", "volumeCorrection"
+        // CULtangent
+        "epsilon", "beta"
     });
     return keys;
 }

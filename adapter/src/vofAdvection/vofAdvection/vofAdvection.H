@@ -31,9 +31,10 @@ Description
                                       interIsoFoam uses it (geometric)
       - CUL         (CULvof.H)        CULbounded (ULTIMATE-limited QUICKEST)
                                       in directional sweeps (Cartesian mesh)
-      - CULtangent  (CULtangentVof.H) CUL on H = tan(pi(alpha - 1/2)) (Yabe
-                                      & Xiao 1993) with clipping and a volume
-                                      correction
+      - CULtangent  (CULtangentVof.H) the tangent (tanh) family made
+                                      conservative: THINC fluxes of a planar
+                                      tanh profile in directional sweeps
+                                      (Cartesian mesh)
 
     Without a `method` entry a solver keeps its stock alpha equation
     (selected() is false): interIbDemFoam is then interFoam step for step.

@@ -3,7 +3,7 @@ for the volume-fraction methods MULES, isoAdvector, CUL, CULtangent (vofAdvectio
 shape error, volume error, boundedness, interface thickness and wall time."""
 from .. import _benchvof
 from .._errors import EkijokaError
-from .._vofcase import BENCHMARKS
+from .._vofcase import BENCHMARKS, METHODS
 
 
 def add_parser(sub):
@@ -11,6 +11,8 @@ def add_parser(sub):
     p.add_argument("outdir", help="where results.csv, results.md, shapes.png and error_vs_walltime.png go")
     p.add_argument("--meshes", default="32,64,128", help="cells per side, comma-separated (default 32,64,128)")
     p.add_argument("--benchmarks", default=",".join(BENCHMARKS), help="zalesak,riderKothe (default both)")
+    p.add_argument("--methods", default=",".join(METHODS),
+                   help=f"comma-separated, of {','.join(METHODS)} (default all)")
     p.add_argument("--quick", action="store_true", help="meshes 16,32 (a check, not a result)")
     p.add_argument("--keep-cases", action="store_true", help="keep the case folders in OUTDIR/cases")
 
@@ -24,7 +26,12 @@ def run(args):
     for s in names:
         if s not in BENCHMARKS:
             raise EkijokaError(f"--benchmarks: {s}: unknown; fix: use {','.join(BENCHMARKS)}")
-    rows = _benchvof.run_benchmark(args.outdir, meshes=meshes, benchmarks=names, keep_cases=args.keep_cases)
+    methods = [s for s in args.methods.split(",") if s]
+    for m in methods:
+        if m not in METHODS:
+            raise EkijokaError(f"--methods: {m}: unknown; fix: use {','.join(METHODS)}")
+    rows = _benchvof.run_benchmark(args.outdir, meshes=meshes, methods=tuple(methods), benchmarks=names,
+                                   keep_cases=args.keep_cases)
     print()
     print(_benchvof.markdown_table(rows))
     print(f"ekijoka: wrote {args.outdir}/results.csv, results.md, shapes.png, error_vs_walltime.png")
