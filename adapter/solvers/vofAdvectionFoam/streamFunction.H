@@ -25,6 +25,7 @@ namespace Foam
 class streamFunction
 {
     word type_;
+    bool rotation_;  // type_ == "rotation", not compared per face
     vector origin_;
     scalar omega_;
     scalar radius_;
@@ -41,6 +42,7 @@ public:
     explicit streamFunction(const dictionary& dict)
     :
         type_(dict.get<word>("type")),
+        rotation_(type_ == "rotation"),
         origin_(dict.getOrDefault<vector>("origin", vector(0.5, 0.5, 0))),
         omega_(dict.getOrDefault<scalar>("omega", 0)),
         radius_(dict.getOrDefault<scalar>("radius", GREAT)),
@@ -58,7 +60,7 @@ public:
     scalar psi(const point& p, const scalar t) const
     {
         using constant::mathematical::pi;
-        if (type_ == "rotation")
+        if (rotation_)
         {
             const scalar r2 =
                 sqr(p.x() - origin_.x()) + sqr(p.y() - origin_.y());
@@ -70,7 +72,7 @@ public:
     vector velocity(const point& p, const scalar t) const
     {
         using constant::mathematical::pi;
-        if (type_ == "rotation")
+        if (rotation_)
         {
             const vector r(p.x() - origin_.x(), p.y() - origin_.y(), 0);
             return (magSqr(r) < sqr(radius_) ? omega_ : 0)*vector(-r.y(), r.x(), 0);
@@ -86,10 +88,15 @@ public:
 
     //- Circulation of (0, 0, psi) round face facei (points in the order that
     //  gives the face normal by the right-hand rule)
-    scalar faceFlux(const fvMesh& mesh, const label facei, const scalar t) const
+    scalar faceFlux
+    (
+        const faceList& faces,
+        const pointField& pts,
+        const label facei,
+        const scalar t
+    ) const
     {
-        const face& f = mesh.faces()[facei];
-        const pointField& pts = mesh.points();
+        const face& f = faces[facei];
         scalar flux = 0;
         forAll(f, k)
         {
@@ -103,10 +110,12 @@ public:
     void set(const scalar t, volVectorField& U, surfaceScalarField& phi) const
     {
         const fvMesh& mesh = U.mesh();
+        const faceList& faces = mesh.faces();
+        const pointField& pts = mesh.points();
         scalarField& phiI = phi.primitiveFieldRef();
         forAll(phiI, facei)
         {
-            phiI[facei] = faceFlux(mesh, facei, t);
+            phiI[facei] = faceFlux(faces, pts, facei, t);
         }
         forAll(phi.boundaryField(), patchi)
         {
@@ -114,7 +123,7 @@ public:
             const label start = mesh.boundary()[patchi].start();
             forAll(pp, i)
             {
-                pp[i] = faceFlux(mesh, start + i, t);
+                pp[i] = faceFlux(faces, pts, start + i, t);
             }
         }
         vectorField& UI = U.primitiveFieldRef();

@@ -141,49 +141,20 @@ Foam::wordList Foam::CULtangentVof::reconstructionPatchTypes
 
 void Foam::CULtangentVof::reconstruct()
 {
-    // grad(alpha) from the vertex values: face value = mean of its points,
-    // then Gauss (Youngs' stencil on a uniform Cartesian mesh)
+    // grad(alpha) from the vertex values, in the interface cells only:
+    // face value = mean of its points, then Gauss (Youngs' stencil on a
+    // uniform Cartesian mesh). The faces of an empty patch cancel out (and
+    // the empty direction has width 0).
     tmp<pointScalarField> tpa
     (
         volPointInterpolation::New(mesh_).interpolate(alpha1_)
     );
     const scalarField& pa = tpa().primitiveField();
     const faceList& faces = mesh_.faces();
-
-    surfaceScalarField af
-    (
-        IOobject("CULtangentFaceAlpha", mesh_.time().timeName(), mesh_),
-        mesh_,
-        dimensionedScalar(dimless, Zero)
-    );
-    auto faceMean = [&](const label facei)
-    {
-        const face& f = faces[facei];
-        scalar s = 0;
-        forAll(f, i)
-        {
-            s += pa[f[i]];
-        }
-        return s/f.size();
-    };
-    scalarField& afI = af.primitiveFieldRef();
-    forAll(afI, facei)
-    {
-        afI[facei] = faceMean(facei);
-    }
-    forAll(af.boundaryField(), patchi)
-    {
-        fvsPatchScalarField& afp = af.boundaryFieldRef()[patchi];
-        const label start = mesh_.boundary()[patchi].start();
-        forAll(afp, i)
-        {
-            afp[i] = faceMean(start + i);
-        }
-    }
-    const vectorField grad
-    (
-        fvc::surfaceIntegrate(mesh_.Sf()*af)().primitiveField()
-    );
+    const cellList& cells = mesh_.cells();
+    const labelUList& own = mesh_.owner();
+    const vectorField& Sf = mesh_.faceAreas();
+    const scalarField& V = mesh_.V();
 
     const scalarField& alpha = alpha1_.primitiveField();
     const vectorField& width = cellWidth_.primitiveField();
@@ -193,16 +164,29 @@ void Foam::CULtangentVof::reconstruct()
     {
         n[celli] = Zero;
         d[celli] = 0;
-        if (alpha[celli] > epsilon_ && alpha[celli] < 1 - epsilon_)
+        if (!(alpha[celli] > epsilon_ && alpha[celli] < 1 - epsilon_))
         {
-            // The gradient in the cell's unit coordinates
-            const vector g(cmptMultiply(grad[celli], width[celli]));
-            const scalar magG = mag(g);
-            if (magG > 1e-14)
+            continue;
+        }
+        vector grad(Zero);
+        for (const label facei : cells[celli])
+        {
+            const face& f = faces[facei];
+            scalar mean = 0;
+            forAll(f, i)
             {
-                n[celli] = g/magG;
-                d[celli] = profile_.offset(n[celli], alpha[celli]);
+                mean += pa[f[i]];
             }
+            mean /= f.size();
+            grad += (own[facei] == celli ? mean : -mean)*Sf[facei];
+        }
+        // The gradient in the cell's unit coordinates
+        const vector g(cmptMultiply(grad/V[celli], width[celli]));
+        const scalar magG = mag(g);
+        if (magG > 1e-14)
+        {
+            n[celli] = g/magG;
+            d[celli] = profile_.offset(n[celli], alpha[celli]);
         }
     }
     normal_.correctBoundaryConditions();

@@ -184,6 +184,33 @@ void Foam::CULtangentVof::limitOutflow
     }
 
     // Scale factors of the outflows: what the cell holds over what leaves
+    const scalarField& alpha = alpha1_.primitiveField();
+    const scalarField& V = mesh_.V();
+    const scalar deltaT = mesh_.time().deltaTValue();
+    scalarField waterFactor(alpha.size(), 1), airFactor(alpha.size(), 1);
+    bool limited = false;
+    forAll(alpha, c)
+    {
+        const scalar rate = V[c]/deltaT;  // the cell's volume as a rate
+        const scalar water = max(alpha[c], scalar(0))*rate;
+        const scalar air = max(1 - alpha[c], scalar(0))*rate;
+        if (waterOut[c] > water)
+        {
+            waterFactor[c] = water/waterOut[c];
+            limited = true;
+        }
+        else if (airOut[c] > air)
+        {
+            airFactor[c] = air/airOut[c];
+            limited = true;
+        }
+    }
+    if (!returnReduce(limited, orOp<bool>()))
+    {
+        return;  // the common case: no cell gives more than it has
+    }
+
+    // As fields, to see the factors of the cells across coupled patches
     const wordList types(reconstructionPatchTypes(alpha1_));
     volScalarField waterScale
     (
@@ -195,26 +222,12 @@ void Foam::CULtangentVof::limitOutflow
         IOobject("CULtangentAirScale", mesh_.time().timeName(), mesh_),
         mesh_, dimensionedScalar("one", dimless, 1.0), types
     );
-    const scalarField& alpha = alpha1_.primitiveField();
-    const scalar deltaT = mesh_.time().deltaTValue();
-    forAll(alpha, c)
-    {
-        const scalar V = mesh_.V()[c]/deltaT;  // as a rate, like the fluxes
-        const scalar water = max(alpha[c], scalar(0))*V;
-        const scalar air = max(1 - alpha[c], scalar(0))*V;
-        if (waterOut[c] > water)
-        {
-            waterScale[c] = water/waterOut[c];
-        }
-        else if (airOut[c] > air)
-        {
-            airScale[c] = air/airOut[c];
-        }
-    }
+    waterScale.primitiveFieldRef() = waterFactor;
+    airScale.primitiveFieldRef() = airFactor;
     waterScale.correctBoundaryConditions();
     airScale.correctBoundaryConditions();
 
-    auto limited = [](const scalar ph, const scalar f, const scalar sw, const scalar sa)
+    auto scaled = [](const scalar ph, const scalar f, const scalar sw, const scalar sa)
     {
         if (sw < 1)
         {
@@ -228,7 +241,7 @@ void Foam::CULtangentVof::limitOutflow
         {
             const label c = phiI[facei] > 0 ? own[facei] : nei[facei];
             fluxI[facei] =
-                limited(phiI[facei], fluxI[facei], waterScale[c], airScale[c]);
+                scaled(phiI[facei], fluxI[facei], waterScale[c], airScale[c]);
         }
     }
     forAll(phiS.boundaryField(), patchi)
@@ -258,11 +271,11 @@ void Foam::CULtangentVof::limitOutflow
             if (php[i] > 0)
             {
                 const label c = faceCells[i];
-                fp[i] = limited(php[i], fp[i], waterScale[c], airScale[c]);
+                fp[i] = scaled(php[i], fp[i], waterScale[c], airScale[c]);
             }
             else if (php[i] < 0)
             {
-                fp[i] = limited(php[i], fp[i], sw[i], sa[i]);
+                fp[i] = scaled(php[i], fp[i], sw[i], sa[i]);
             }
         }
     }

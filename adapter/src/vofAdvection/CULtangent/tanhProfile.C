@@ -11,38 +11,54 @@
 
 namespace
 {
-    // ln cosh x without overflow: |x| + ln(1 + e^-2|x|) - ln 2
-    inline Foam::scalar logCosh(const Foam::scalar x)
+    // ln cosh x without overflow, |x| + ln(1 + e^-2|x|) - ln 2, and (with
+    // tanhX) tanh x from the same exponential
+    inline Foam::scalar logCosh(const Foam::scalar x, Foam::scalar* tanhX)
     {
         static const Foam::scalar ln2 = Foam::log(2.0);
         const Foam::scalar a = Foam::mag(x);
-        return a + std::log1p(Foam::exp(-2*a)) - ln2;
+        const Foam::scalar e = Foam::exp(-2*a);
+        if (tanhX)
+        {
+            *tanhX = (x < 0 ? -1 : 1)*(1 - e)/(1 + e);
+        }
+        return a + std::log1p(e) - ln2;
     }
 
     // Integral of 1/2 (1 + tanh(a t + B)) over t0 <= t <= t0 + L, given
-    // u = a t0 + B, and its derivative in B; stable as a -> 0 (the profile
-    // nearly constant along t)
+    // u = a t0 + B, and (with dB) its derivative in B; stable as a -> 0
+    // (the profile nearly constant along t)
     inline Foam::scalar lineIntegral
     (
         const Foam::scalar a,
         const Foam::scalar u,
         const Foam::scalar L,
-        Foam::scalar& dB
+        Foam::scalar* dB
     )
     {
         using namespace Foam;
         const scalar delta = a*L;
         if (mag(delta) > 1)
         {
-            dB = (Foam::tanh(u + delta) - Foam::tanh(u))/(2*a);
-            return 0.5*L + (logCosh(u + delta) - logCosh(u))/(2*a);
+            scalar tUp = 0, tDown = 0;
+            const scalar diff =
+                logCosh(u + delta, dB ? &tUp : nullptr)
+              - logCosh(u, dB ? &tDown : nullptr);
+            if (dB)
+            {
+                *dB = (tUp - tDown)/(2*a);
+            }
+            return 0.5*L + diff/(2*a);
         }
         // ln cosh(u + delta) - ln cosh(u) = ln(cosh delta + tanh u sinh delta)
         const scalar sinhD = Foam::sinh(delta);
         const scalar sh = Foam::sinh(0.5*delta);
         const scalar diff = std::log1p(2*sh*sh + Foam::tanh(u)*sinhD);
-        const scalar sinhc = delta == 0 ? 1 : sinhD/delta;
-        dB = 0.5*L*sinhc/(Foam::cosh(u + delta)*Foam::cosh(u));
+        if (dB)
+        {
+            const scalar sinhc = delta == 0 ? 1 : sinhD/delta;
+            *dB = 0.5*L*sinhc/(Foam::cosh(u + delta)*Foam::cosh(u));
+        }
         return delta == 0
           ? 0.5*L*(1 + Foam::tanh(u))
           : 0.5*L + 0.5*L*diff/delta;
@@ -165,7 +181,7 @@ Foam::scalar Foam::tanhProfile::integral
                 w *= w_[q2];
             }
             scalar dB = 0;
-            sum += w*lineIntegral(a, u, lenK, dB);
+            sum += w*lineIntegral(a, u, lenK, dIdd ? &dB : nullptr);
             dSum += w*dB;
         }
     }
@@ -195,7 +211,31 @@ Foam::scalar Foam::tanhProfile::offset
     }
     scalar dLo = -(0.5*sumN + 20/beta_), dHi = -dLo;
 
-    scalar d = 0;
+    // Start from the exact d of the 1-D profile along the largest |n_k|
+    // (Xiao's x~, METHODS.md section 2, with slope b = beta |n_k|): Newton
+    // then takes a few steps instead of a bisection from d = 0
+    direction k = dirs_[0];
+    for (label i = 1; i < nDirs_; ++i)
+    {
+        if (mag(n[dirs_[i]]) > mag(n[k]))
+        {
+            k = dirs_[i];
+        }
+    }
+    const scalar gamma = n[k] < 0 ? -1 : 1;
+    const scalar b = beta_*mag(n[k]);
+    const scalar sAlpha = gamma*(2*alpha - 1);
+    const scalar xTilde =
+    (
+        b*(1 - sAlpha)
+      + Foam::log(-std::expm1(b*(sAlpha - 1)))
+      - Foam::log(-std::expm1(-b*(1 + sAlpha)))
+    )/(2*b);
+    scalar d = gamma*mag(n[k])*(0.5 - xTilde);
+    if (!(d > dLo && d < dHi))
+    {
+        d = 0;
+    }
     for (label iter = 0; iter < 100; ++iter)
     {
         scalar slope = 0;
