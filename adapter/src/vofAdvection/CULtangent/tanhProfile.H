@@ -30,8 +30,11 @@ Description
     integral of the very profile that holds alpha.
 
     d is found by Newton's method on the box integral of the whole cell,
-    safeguarded by bisection (the integral grows monotonically with d), to
-    1e-15 in alpha.
+    started from the exact d of the 1-D profile along k and safeguarded by
+    bisection (the integral grows monotonically with d), to 1e-15 in
+    alpha. Of two directions whose |n| agree to 1e-9 the first is k, so a
+    diagonal normal gets the same rule whatever its round-off (a 3-D mesh
+    then gives the 2-D field layer by layer, test_vof_thinc.py).
 
 SourceFiles
     tanhProfile.C
