@@ -69,7 +69,8 @@
     }
 
     // A vofAdvection method's rhoPhi need not be the flux that changed rho
-    // (CULtangent's is not): interFoam's continuity-error term then keeps
+    // (each shipped method's is, to its tolerance; a new method's may not
+    // be): interFoam's continuity-error term then keeps
     // the transport of U non-conservative but correct (METHODS.md §3). For
     // the conservative methods it is at the level of the solver tolerance;
     // MULES's rhoPhi is interFoam's own, so it gets no term and stays
