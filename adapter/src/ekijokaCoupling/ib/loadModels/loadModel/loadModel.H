@@ -206,6 +206,11 @@ public:
         scalar virtualMass() const { return virtualMass_; }
         scalar referenceDensity() const { return referenceDensity_; }
 
+        //- Whether the load reads the pressure and the viscosity given to
+        //  computeLoads: a solver builds them only then (a field over the
+        //  whole mesh each step, for a load that needs a few cells)
+        virtual bool needsStress() const { return false; }
+
         //- Another (or the first) set of particles: the load since the last
         //  addLoads is kept per particle (index in the last set: from, -1
         //  for none), and the first load is the buoyancy of the fluid at rest
