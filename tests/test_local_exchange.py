@@ -116,7 +116,8 @@ def test_local_bytes_follow_the_particles_near_the_cut_not_n(tmp_path, foam_env)
         # halo, their loads, the probes across the cut), whatever the rest
         assert everything == pytest.approx(near, rel=1e-9)
         assert 0 < near[0] < 2000
-        # (measured: 589 and 669 bytes on the two ranks in both cases)
+        # (measured: 665 and 729 bytes on the two ranks in both cases, with the
+        # sums of the buoyancy's sum(phiS V) for the particles across the cut)
         # allToAll moves arrays of the largest tag: 7 times the particles, 5.6 times the
         # bytes (the probes across the cut stay the same)
         a_near, a_all = traffic["allToAll", "near"][rank], traffic["allToAll", "all"][rank]

@@ -374,6 +374,12 @@ void Foam::ekijoka::demCoupling::attach(immersedBoundary& ib)
 {
     ib_ = &ib;
     if (!active_) return;
+    // the load's sums over the ranks go by particle, where the exchange
+    // has put them
+    ib.setShareSum
+    (
+        [this](scalarField& values) { exchange_->sumShares(cloud_, values); }
+    );
     cellSize_ = ib.active() ? ib.cellSize() : 0;
     checkStability(mesh_.time());
     guards_.reset

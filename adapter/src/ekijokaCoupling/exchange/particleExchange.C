@@ -1,5 +1,6 @@
 #include "particleExchange.H"
 #include "inputError.H"
+#include "stepTimes.H"
 
 namespace Foam
 {
@@ -35,4 +36,18 @@ Foam::ekijoka::particleExchange::New
         );
     }
     return autoPtr<particleExchange>(cstrIter()(dem, mesh));
+}
+
+
+void Foam::ekijoka::particleExchange::sumShares
+(
+    const particleCloud& cloud,
+    scalarField& values
+) const
+{
+    if (!Pstream::parRun()) return;
+    // the same particles in the same order on every rank: a sum by index
+    Pstream::listCombineGather(values, plusEqOp<scalar>());
+    Pstream::listCombineScatter(values);
+    couplingTraffic::add(2*sizeof(scalar)*values.size());
 }

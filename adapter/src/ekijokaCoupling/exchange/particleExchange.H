@@ -88,6 +88,18 @@ public:
             return none;
         }
 
+        //- Per cloud index, this rank's share of a value (a sum over its
+        //  cells): made the sum over all ranks, on every rank that has a
+        //  share (collective; a rank with no share may keep its zero). The
+        //  default, for a cloud that is the same on every rank (allToAll),
+        //  sums the lists; local sends the shares to the rank holding the
+        //  particle and the sums back
+        virtual void sumShares
+        (
+            const particleCloud& cloud,
+            scalarField& values
+        ) const;
+
         //- local: whether point p is in another rank's part of the mesh
         //  (its bounding box)
         virtual bool inOtherRank(const point& p) const { return false; }

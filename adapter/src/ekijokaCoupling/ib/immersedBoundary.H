@@ -169,6 +169,13 @@ public:
             if (active_) forcing_.correct(U, rAU, final);
         }
 
+        //- How a per-particle share is summed over the ranks (the
+        //  coupling's exchange, loadModel::setShareSum)
+        void setShareSum(std::function<void(scalarField&)> sum)
+        {
+            if (active_) load_->setShareSum(std::move(sum));
+        }
+
         //- Whether computeLoads reads p and mu (else the solver may pass
         //  volScalarField::null() for them)
         bool needsStress() const

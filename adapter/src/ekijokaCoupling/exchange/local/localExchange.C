@@ -4,6 +4,7 @@
 #include "stepTimes.H"
 #include "SubList.H"
 #include "HashSet.H"
+#include "ListOps.H"
 #include "IFstream.H"
 #include "labelVector.H"
 #include "lammps.h"
@@ -378,6 +379,101 @@ void Foam::ekijoka::localExchange::send(const particleCloud& cloud)
         }
     }
     ++couplingTraffic::counter().couplingSteps;
+}
+
+
+void Foam::ekijoka::localExchange::sumShares
+(
+    const particleCloud& cloud,
+    scalarField& values
+) const
+{
+    if (!Pstream::parRun()) return;
+    const label me = Pstream::myProcNo();
+    const label nProcs = Pstream::nProcs();
+
+    // A share of a particle another rank holds goes to that rank as (tag,
+    // share); a particle without a share here sends nothing
+    List<DynamicList<scalar>> out(nProcs);
+    List<DynamicList<label>> sentFrom(nProcs);
+    forAll(cloud.id, i)
+    {
+        if (owned_[i] || values[i] == 0) continue;
+        const label proci = ownerRank_[i];
+        out[proci].append(cloud.id[i]);
+        out[proci].append(values[i]);
+        sentFrom[proci].append(i);
+    }
+    List<List<scalar>> sendBufs(nProcs), received(nProcs);
+    forAll(out, proci) sendBufs[proci].transfer(out[proci]);
+    Pstream::exchange<List<scalar>, scalar>(sendBufs, received);
+    couplingTraffic::counter().sent += payload(sendBufs) + nProcs*sizeof(label);
+    couplingTraffic::counter().received +=
+        payload(received) + nProcs*sizeof(label);
+
+    // The holder sums in rank order, its own share in its place: the same
+    // doubles on every run of this decomposition (on 2 ranks those of
+    // allToAll's sum of lists: a + b = b + a)
+    List<labelList> at(nProcs);     // per sending rank: the cloud index of each row
+    forAll(received, proci)
+    {
+        const List<scalar>& rows = received[proci];
+        at[proci].setSize(rows.size()/2);
+        forAll(at[proci], k)
+        {
+            const label i = findSortedIndex(cloud.id, label(rows[2*k]));
+            if (i < 0 || !owned_[i])
+            {
+                FatalErrorInFunction
+                    << "rank " << proci << " sent a share of particle "
+                    << label(rows[2*k]) << " to rank " << me
+                    << ", which does not hold it" << Foam::exit(Foam::FatalError);
+            }
+            at[proci][k] = i;
+        }
+    }
+    scalarField total(values.size(), 0.0);
+    for (label proci = 0; proci < nProcs; ++proci)
+    {
+        if (proci == me)
+        {
+            forAll(values, i)
+            {
+                if (owned_[i]) total[i] += values[i];
+            }
+            continue;
+        }
+        forAll(at[proci], k)
+        {
+            total[at[proci][k]] += received[proci][2*k + 1];
+        }
+    }
+    forAll(values, i)
+    {
+        if (owned_[i]) values[i] = total[i];
+    }
+
+    // The sums back to the ranks that sent shares, in the order they came
+    List<List<scalar>> replies(nProcs), sums(nProcs);
+    forAll(at, proci)
+    {
+        replies[proci].setSize(at[proci].size());
+        forAll(at[proci], k) replies[proci][k] = values[at[proci][k]];
+    }
+    Pstream::exchange<List<scalar>, scalar>(replies, sums);
+    couplingTraffic::counter().sent += payload(replies) + nProcs*sizeof(label);
+    couplingTraffic::counter().received += payload(sums) + nProcs*sizeof(label);
+    forAll(sums, proci)
+    {
+        if (sums[proci].size() != sentFrom[proci].size())
+        {
+            FatalErrorInFunction
+                << "rank " << proci << " answered " << sums[proci].size()
+                << " sums for " << sentFrom[proci].size() << " shares"
+                << Foam::exit(Foam::FatalError);
+        }
+        forAll(sums[proci], k) values[sentFrom[proci][k]] = sums[proci][k];
+    }
 }
 
 

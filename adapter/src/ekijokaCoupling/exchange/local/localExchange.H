@@ -129,6 +129,12 @@ public:
 
         const boolList& owned() const override { return owned_; }
 
+        void sumShares
+        (
+            const particleCloud& cloud,
+            scalarField& values
+        ) const override;
+
         bool inOtherRank(const point& p) const override;
 
         void setHalo(const scalar reach, const scalar margin) override;

@@ -25,7 +25,15 @@ Foam::ekijoka::loadModel::loadModel
     impulseTime_(0),
     stencils_(stencils),
     solid_(solid),
-    forcing_(forcing)
+    forcing_(forcing),
+    sumShares_
+    (
+        [](scalarField& values)
+        {
+            Pstream::listCombineGather(values, plusEqOp<scalar>());
+            Pstream::listCombineScatter(values);
+        }
+    )
 {
     if (virtualMass_ > 0)
     {

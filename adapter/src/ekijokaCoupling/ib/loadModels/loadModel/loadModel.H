@@ -65,6 +65,7 @@ SourceFiles
 #include "directForcing.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
+#include <functional>
 
 namespace Foam
 {
@@ -116,6 +117,9 @@ protected:
         const particleStencils& stencils_;
         const solidFraction& solid_;
         const directForcing& forcing_;
+
+        //- Sums a per-particle share over the ranks (setShareSum)
+        std::function<void(scalarField&)> sumShares_;
 
 
     // Protected member functions
@@ -205,6 +209,15 @@ public:
         //- C_V and rho_ref of the virtual-mass stabilisation
         scalar virtualMass() const { return virtualMass_; }
         scalar referenceDensity() const { return referenceDensity_; }
+
+        //- How a per-particle share (index in the cloud) is summed over
+        //  the ranks: the coupling gives its exchange's, which knows where
+        //  the particles are. Until then the lists are summed (right when
+        //  the cloud is the same on every rank)
+        void setShareSum(std::function<void(scalarField&)> sum)
+        {
+            sumShares_ = std::move(sum);
+        }
 
         //- Whether the load reads the pressure and the viscosity given to
         //  computeLoads: a solver builds them only then (a field over the

@@ -120,8 +120,9 @@ void Foam::ekijoka::loadModels::momentumExchange::stepLoad
         buoyancy[k] += fb;
         solidVolume[k] += phiS[c]*V[c];
     }
-    Pstream::listCombineGather(solidVolume, plusEqOp<scalar>());
-    Pstream::listCombineScatter(solidVolume);
+    // a particle's cells may be on several ranks: sum(phiS V) over all
+    // (exchange local: the cloud differs from rank to rank, by particle)
+    sumShares_(solidVolume);
     const label emptyDir = stencils_.emptyDir();
     const scalar t =
         emptyDir < 0 ? 0 : stencils_.mesh().bounds().span()[emptyDir];

@@ -13,10 +13,14 @@ Description
 
     over the near cells of each particle. The inner momentum, weighted by
     phiS (solidFraction.H), keeps light particles stable. The weight term
-    is scaled by V_p / sum(phiS V) per particle (summed over the ranks): a
-    cell takes the ramp of its nearest particle only, so where the ramps of
-    touching particles overlap sum(phiS V) falls short of V_p (0.86 V_p in a
-    packed 3D bed at d/h 4, upwardSeepage); alone the ratio is 1.
+    is scaled by V_p / sum(phiS V) per particle: a cell takes the ramp of
+    its nearest particle only, so where the ramps of touching particles
+    overlap sum(phiS V) falls short of V_p (0.86 V_p in a packed 3D bed at
+    d/h 4, upwardSeepage); alone the ratio is 1. A particle's cells may be
+    on several ranks: sum(phiS V) is summed over them by particle, by the
+    exchange (particleExchange::sumShares; with exchange local the ranks
+    hold different particles, so a sum of the lists by index would add
+    other particles' volumes).
 
     With solidMixture (solidFraction.H) the pressure step accelerates a
     mixture of density rho_mix = phiS rho_p + (1 - phiS) rho_fluid: the
