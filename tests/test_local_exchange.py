@@ -92,6 +92,33 @@ def test_local_exchange_two_ranks_follow_one_rank(sinking_runs):
     np.testing.assert_array_equal(v2, va)
 
 
+def test_local_two_ranks_follow_one_rank_when_liggghts_cuts_elsewhere(tmp_path, foam_env):
+    """LIGGGHTS cut in x by the deck's own processors, OpenFOAM in y: particle 5, thrown
+    at 0.1 m/s across LIGGGHTS's cut far below OpenFOAM's, moves to a rank that never
+    had it (none of its cells there) and must take its old velocity along for the
+    virtual mass's lagged acceleration; three more sink across OpenFOAM's cut."""
+    centres = [(0.1, 0.103), (0.06, 0.1015), (0.103, 0.15), (0.04, 0.16), (0.0985, 0.05)]
+    finals = {}
+    for n in (1, 2):
+        case = box_case(tmp_path / f"cut{n}", centres, 2000.0, "local", n, 0.05, ib=VIRTUAL_MASS,
+                        decomposition=(1, n, 1))
+        deck = case.root / "DEM/in.liggghts"
+        text = deck.read_text()
+        if n == 2:
+            text = text.replace("region box", "processors 2 1 1\nregion box", 1)
+        deck.write_text(text + "group mover id 5\nvelocity mover set 0.1 0 0 units box\n")
+        out = run_solver(case.root, foam_env, n).stdout
+        finals[n] = final_state(case)
+    assert "sub-boxes differ from OpenFOAM's" in out
+    (ids1, x1, v1), (ids2, x2, v2) = finals[1], finals[2]
+    np.testing.assert_array_equal(ids1, ids2)
+    assert x1[4, 0] > 0.1                                # particle 5 crossed x = 0.1
+    # measured: 1.5e-16 m and 5.3e-15 m/s (2.7e-5 m and 1.0e-3 m/s when the new
+    # holder started particle 5's acceleration from zero)
+    np.testing.assert_allclose(x2, x1, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(v2, v1, rtol=0, atol=1e-10)
+
+
 def test_local_exchange_says_liggghts_follows_openfoam(sinking_runs):
     out = sinking_runs["local", 2][1].stdout
     assert "LIGGGHTS's sub-boxes are OpenFOAM's" in out

@@ -289,18 +289,26 @@ void Foam::ekijoka::demCoupling::receive()
     forAll(cloud_.id, i) cloud_.density[i] -= addedDensity_;
 
     // The lagged accelerations, of the particles that were there before
-    // (a particle LIGGGHTS inserted, or a changed set, starts from zero)
+    // (a particle LIGGGHTS inserted starts from zero). With exchange local
+    // a particle's holder needs it: one LIGGGHTS moved here from a rank
+    // whose cells it did not reach comes with its old velocity
+    labelList beforeIds(previousIds);
+    vectorField beforeV(previous), beforeOmega(previousOmega);
+    if (exchange_->local() && Pstream::parRun() && couplingTime_ > 0)
+    {
+        previousFromOtherRanks(beforeIds, beforeV, beforeOmega);
+    }
     acceleration_ = vectorField(cloud_.size(), Zero);
     angularAcceleration_ = vectorField(cloud_.size(), Zero);
-    Map<label> before(2*previousIds.size());
-    forAll(previousIds, j) before.insert(previousIds[j], j);
+    Map<label> before(2*beforeIds.size());
+    forAll(beforeIds, j) before.insert(beforeIds[j], j);
     forAll(cloud_.id, i)
     {
         const auto j = before.cfind(cloud_.id[i]);
         if (!j.found() || couplingTime_ <= 0) continue;
-        acceleration_[i] = (cloud_.velocity[i] - previous[*j])/couplingTime_;
+        acceleration_[i] = (cloud_.velocity[i] - beforeV[*j])/couplingTime_;
         angularAcceleration_[i] =
-            (cloud_.omega[i] - previousOmega[*j])/couplingTime_;
+            (cloud_.omega[i] - beforeOmega[*j])/couplingTime_;
     }
     if (exchange_->local())
     {

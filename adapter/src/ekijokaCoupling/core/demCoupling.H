@@ -172,6 +172,19 @@ class demCoupling
         //  and estimate their acceleration
         void receive();
 
+        //- exchange local: add to the last receive's (ids, v, omega) the
+        //  particles this rank now holds in LIGGGHTS but did not have
+        //  then, from the ranks that had them: LIGGGHTS moved them here
+        //  from a rank whose cells were elsewhere (its sub-boxes are not
+        //  OpenFOAM's), and their lagged acceleration needs the old
+        //  velocity (collective: one flag per coupling step)
+        void previousFromOtherRanks
+        (
+            labelList& ids,
+            vectorField& velocity,
+            vectorField& omega
+        ) const;
+
         //- Give particles new to the run the virtual mass in LIGGGHTS
         //  (collective; the cloud's densities then include it)
         void weighNewParticles();

@@ -7,6 +7,9 @@
 #include "inputError.H"
 #include "boundBox.H"
 #include "ListListOps.H"
+#include "HashSet.H"
+#include "Map.H"
+#include "stepTimes.H"
 
 namespace
 {
@@ -235,4 +238,77 @@ void Foam::ekijoka::demCoupling::gatherCloud
             torque[*iter] += T[proci][j];
         }
     }
+}
+
+
+void Foam::ekijoka::demCoupling::previousFromOtherRanks
+(
+    labelList& ids,
+    vectorField& velocity,
+    vectorField& omega
+) const
+{
+    const label me = Pstream::myProcNo();
+    const label nProcs = Pstream::nProcs();
+    const boolList& holds = exchange_->owned();
+    const labelHashSet had(ids);
+    DynamicList<label> missing;
+    forAll(cloud_.id, i)
+    {
+        // one new to the run (inserted) was nowhere
+        const label id = cloud_.id[i];
+        if (holds[i] && id < cloud_.newTag && !had.found(id))
+        {
+            missing.append(id);
+        }
+    }
+    couplingTraffic::add(sizeof(label));
+    const label nMissing = returnReduce(missing.size(), sumOp<label>());
+    if (nMissing == 0) return;
+
+    List<labelList> asked(nProcs);
+    asked[me] = missing;
+    Pstream::gatherList(asked);
+    Pstream::scatterList(asked);
+    couplingTraffic::add(nMissing*sizeof(label));
+    Map<label> index(2*ids.size());
+    forAll(ids, j) index.insert(ids[j], j);
+    List<List<scalar>> answer(nProcs), answers(nProcs);
+    forAll(asked, proci)
+    {
+        if (proci == me) continue;
+        DynamicList<scalar> rows;
+        for (const label id : asked[proci])
+        {
+            const auto j = index.cfind(id);
+            if (!j.found()) continue;
+            rows.append(id);
+            for (direction d = 0; d < 3; ++d) rows.append(velocity[*j][d]);
+            for (direction d = 0; d < 3; ++d) rows.append(omega[*j][d]);
+        }
+        answer[proci].transfer(rows);
+    }
+    Pstream::exchange<List<scalar>, scalar>(answer, answers);
+    for (const List<scalar>& rows : answer)
+    {
+        couplingTraffic::counter().sent += rows.size()*sizeof(scalar);
+    }
+    // every rank that had it had the same LIGGGHTS values: the first
+    labelHashSet got;
+    DynamicList<label> newIds;
+    DynamicList<vector> newV, newOmega;
+    for (const List<scalar>& rows : answers)
+    {
+        couplingTraffic::counter().received += rows.size()*sizeof(scalar);
+        for (label k = 0; k + 6 < rows.size(); k += 7)
+        {
+            if (!got.insert(label(rows[k]))) continue;
+            newIds.append(label(rows[k]));
+            newV.append(vector(rows[k + 1], rows[k + 2], rows[k + 3]));
+            newOmega.append(vector(rows[k + 4], rows[k + 5], rows[k + 6]));
+        }
+    }
+    ids.append(newIds);
+    velocity.append(newV);
+    omega.append(newOmega);
 }
