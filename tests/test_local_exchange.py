@@ -79,7 +79,7 @@ def test_local_exchange_two_ranks_follow_one_rank(sinking_runs):
     np.testing.assert_array_equal(ids1, ids2)
     assert np.abs(v1[:, 1]).min() > 0.02                 # they have been sinking
     # 1 and 2 ranks differ by the round-off of the pressure solve's sums over the
-    # ranks' cells (PCG to 1e-12, relTol 0): measured 3e-17 m and 3.5e-15 m/s at 0.03 s,
+    # ranks' cells (PCG to 1e-12, relTol 0): measured 3e-17 m and 5.7e-15 m/s at 0.03 s,
     # as with allToAll, the particles across the cut (the first three) included; the
     # bounds leave room for another machine's round-off, far below the 1e-5 m/s the
     # issue measured on particleBlock over 0.1 s with its 315 particles in contact
@@ -145,7 +145,7 @@ def test_local_bytes_follow_the_particles_near_the_cut_not_n(tmp_path, foam_env)
         assert 0 < near[0] < 2000
         # (measured: 665 and 729 bytes on the two ranks in both cases, with the
         # sums of the buoyancy's sum(phiS V) for the particles across the cut)
-        # allToAll moves arrays of the largest tag: 7 times the particles, 5.6 times the
+        # allToAll moves arrays of the largest tag: 7 times the particles, 5.7 times the
         # bytes (the probes across the cut stay the same)
         a_near, a_all = traffic["allToAll", "near"][rank], traffic["allToAll", "all"][rank]
         assert a_all[0] / a_near[0] > 0.7 * n_all / n_near
