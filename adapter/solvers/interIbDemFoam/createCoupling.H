@@ -8,5 +8,5 @@ ekijoka::immersedBoundary ib
     mesh, coupling.cloud(), coupling.ibDict(), coupling.dictFile()
 );
 coupling.attach(ib);
-ib.update(rho, U, g.value());
+ib.update(rho, U, coupling.gravity());   // g - a(t) when shaken
 coupling.write(runTime);

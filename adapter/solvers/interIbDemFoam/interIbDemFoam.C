@@ -99,7 +99,7 @@ int main(int argc, char *argv[])
         if (ib.active())
         {
             ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::ib);
-            ib.update(rho, U, g.value());
+            ib.update(rho, U, coupling.gravity());   // g - a(t) when shaken
         }
 
         {

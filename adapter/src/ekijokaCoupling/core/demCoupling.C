@@ -25,6 +25,7 @@ Foam::ekijoka::demCoupling::demCoupling
     ib_(nullptr),
     addedDensity_(0),
     weightedOnce_(false),
+    frame_(mesh),
     couplingTime_(0),
     progress_(mesh.time().value()),
     cellSize_(0)
@@ -43,6 +44,24 @@ Foam::ekijoka::demCoupling::demCoupling
     }
     active_ = true;
     read(IOdictionary(io));
+    if (frame_.active())
+    {
+        if (scene.fluid() != sceneProperties::waterAir)
+        {
+            inputError
+            (
+                scene.dictFile(), "fluid",
+                "a shaken container (tabulatedAccelerationSource) is carried to "
+                "the particles by interIbDemFoam only",
+                "set fluid waterAir (interIbDemFoam), or remove the fvOption"
+            );
+        }
+        // the whole run inside the table, said now rather than mid-run
+        const Time& runTime = mesh.time();
+        frame_.value(runTime.startTime().value());
+        frame_.value(runTime.endTime().value());
+        frame_.print();
+    }
 }
 
 
@@ -505,7 +524,11 @@ void Foam::ekijoka::demCoupling::evolve(const Time& runTime)
     {
         stepTimes::scope t(times_, stepTimes::exchange);
         cloud_.clearLoads();
-        if (load_.valid()) load_->addTo(cloud_, owned_, g_);
+        // in a shaken container the frame's gravity g - a(t), the value the
+        // fluid's fvOption sets for this step
+        const vector a = frame_.value(runTime.value());
+        const vector g = g_ - a;
+        if (load_.valid()) load_->addTo(cloud_, owned_, g);
         if (ib_) ib_->addLoads(cloud_);
         if (addedDensity_ > 0 && acceleration_.size() == cloud_.size())
         {
@@ -517,12 +540,24 @@ void Foam::ekijoka::demCoupling::evolve(const Time& runTime)
                 if (!owned_[i]) continue;
                 const scalar addedMass =
                     addedDensity_*cloud_.mass(i)/cloud_.density[i];
-                virtualMassForce_[i] = addedMass*(acceleration_[i] - g_);
+                virtualMassForce_[i] = addedMass*(acceleration_[i] - g);
                 virtualMassTorque_[i] =
                     0.4*addedMass*sqr(cloud_.radius[i])*angularAcceleration_[i];
             }
             cloud_.force += virtualMassForce_;
             cloud_.torque += virtualMassTorque_;
+        }
+        if (frame_.active())
+        {
+            // LIGGGHTS's fix gravity stays g; its integrated mass is m + m_V
+            frameForce_ = vectorField(cloud_.size(), Zero);
+            forAll(cloud_.id, i)
+            {
+                if (!owned_[i]) continue;
+                const scalar m = cloud_.mass(i);
+                frameForce_[i] = -(m + addedDensity_*m/cloud_.density[i])*a;
+            }
+            cloud_.force += frameForce_;
         }
         exchange_->send(cloud_);
     }
@@ -545,10 +580,12 @@ void Foam::ekijoka::demCoupling::totalLoads
     vectorField& torque
 ) const
 {
-    // The output is the load on the particle: without the virtual-mass term,
+    // The output is the load on the particle: without the virtual-mass term
+    // and a shaken frame's inertial force,
     // which only compensates LIGGGHTS's heavier mass
     force = cloud_.force;
     if (virtualMassForce_.size() == force.size()) force -= virtualMassForce_;
+    if (frameForce_.size() == force.size()) force -= frameForce_;
     torque = cloud_.torque;
     if (virtualMassTorque_.size() == torque.size()) torque -= virtualMassTorque_;
     Pstream::listCombineGather(force, plusEqOp<vector>());

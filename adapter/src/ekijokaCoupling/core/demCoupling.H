@@ -70,6 +70,7 @@ SourceFiles
 #include "immersedBoundary.H"
 #include "sceneProperties.H"
 #include "runProgress.H"
+#include "frameAcceleration.H"
 #include "runGuards.H"
 
 namespace Foam
@@ -126,6 +127,8 @@ class demCoupling
         vectorField angularAcceleration_;
         vectorField virtualMassForce_;  //!< its term in the last load sent
         vectorField virtualMassTorque_;
+        frameAcceleration frame_;  //!< a shaken container (fvOptions)
+        vectorField frameForce_;   //!< -(m + m_V) a in the last load sent
         scalar couplingTime_;      //!< length of the last coupling interval
         stepTimes times_;
         runProgress progress_;
@@ -220,6 +223,13 @@ public:
         const particleCloud& cloud() const { return cloud_; }
 
         stepTimes& times() { return times_; }
+
+        //- Gravity in the container's frame now: g - a(t) (a shaken
+        //  container: the value its fvOption sets in this step's UEqn)
+        vector gravity() const
+        {
+            return g_ - frame_.value(mesh_.time().value());
+        }
 
         //- The immersedBoundary sub-dictionary, or nullptr (IB off)
         const dictionary* ibDict() const
