@@ -4,15 +4,17 @@ import sys
 
 from ._errors import EkijokaError
 from .commands import (bench_advection, bench_cost, bench_dambreak, bench_drag, bench_permeability, bench_settling,
-                       bench_vof, block, clone, compare_methods, foam_error, hard_cases, heights, method, plot, repose,
-                       seepage, snapshots, surge_front)
+                       bench_vof, block, clone, compare_methods, foam_error, grains, hard_cases, liquefaction, heights, method, plot, repose,
+                       seepage, shaking_table, snapshots, surge_front)
 
 COMMANDS = {"bench-drag": bench_drag, "bench-settling": bench_settling, "clone": clone, "heights": heights,
             "plot": plot, "snapshots": snapshots, "repose": repose, "block": block,
             "bench-advection": bench_advection, "bench-vof": bench_vof, "bench-dambreak": bench_dambreak,
             "surge-front": surge_front, "hard-cases": hard_cases, "foam-error": foam_error,
             "bench-cost": bench_cost, "method": method, "compare-methods": compare_methods,
-            "bench-permeability": bench_permeability, "seepage": seepage}
+            "bench-permeability": bench_permeability, "seepage": seepage,
+            "grains": grains, "shaking-table": shaking_table,
+            "liquefaction": liquefaction}
 
 
 def main(argv=None):

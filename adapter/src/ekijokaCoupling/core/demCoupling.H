@@ -170,6 +170,10 @@ class demCoupling
             //- Bad input in the initial particles: overlaps, units
             void checkInitialParticles() const;
 
+            //- The deck reads its particles from a LIGGGHTS restart of its
+            //  own (a settled bed), not the solver's restartFile
+            bool readsSettledBed() const;
+
             //- The deck's periodic box against the mesh's cyclic patches,
             //  and a driving mean gradient without them (before receive)
             void checkPeriodic() const;

@@ -1,6 +1,8 @@
 // demCoupling: checks of the set-up before the run and of the particles
 // after every coupling step (see demCoupling.H)
 
+#include <fstream>
+#include <sstream>
 #include "demCoupling.H"
 #include "periodicLattice.H"
 #include "dictionaryChecks.H"
@@ -30,6 +32,27 @@ Foam::scalar Foam::ekijoka::demCoupling::maxParticleSpeed() const
     scalar v = 0;
     for (const vector& u : cloud_.velocity) v = max(v, mag(u));
     return v;
+}
+
+
+bool Foam::ekijoka::demCoupling::readsSettledBed() const
+{
+    // a read_restart of its own file, not the solver's restart (${restartFile})
+    const fileName deck = deckName_.isAbsolute()
+      ? deckName_ : mesh_.time().globalPath()/deckName_;
+    std::ifstream is(deck);
+    std::string line;
+    while (std::getline(is, line))
+    {
+        std::istringstream words(line.substr(0, line.find('#')));
+        std::string command, file;
+        if (words >> command >> file && command == "read_restart"
+         && file.find("restartFile") == std::string::npos)
+        {
+            return true;
+        }
+    }
+    return false;
 }
 
 
@@ -73,7 +96,11 @@ void Foam::ekijoka::demCoupling::checkInitialParticles() const
     // Overlaps: sweep along x over the particles sorted by x. Particles
     // placed touching overlap by round-off (1e-16 d); an overlap of 1 % of
     // d is a placement error, and its spring energy would fire the pair
-    // apart at delta sqrt(k/m_eff) in the first DEM steps.
+    // apart at delta sqrt(k/m_eff) in the first DEM steps. A bed that the
+    // deck reads from a LIGGGHTS restart (a deposition) is at rest on its
+    // contacts: their overlaps carry its weight; 5 % is still an error.
+    const bool settledBed = readsSettledBed();
+    const scalar limit = settledBed ? 0.05 : 0.01;
     SortableList<scalar> x(cloud_.size());
     forAll(x, i) x[i] = cloud_.position[i].x();
     x.sort();
@@ -89,7 +116,7 @@ void Foam::ekijoka::demCoupling::checkInitialParticles() const
             const scalar dist = mag(cloud_.position[j] - cloud_.position[i]);
             const scalar overlap = cloud_.radius[i] + cloud_.radius[j] - dist;
             const scalar dMin = 2*min(cloud_.radius[i], cloud_.radius[j]);
-            if (overlap > 0.01*dMin)
+            if (overlap > limit*dMin)
             {
                 inputError
                 (
@@ -98,8 +125,11 @@ void Foam::ekijoka::demCoupling::checkInitialParticles() const
                   + Foam::name(cloud_.id[j]) + " overlap by "
                   + num(overlap/dMin*100) + " % of the diameter at the start ("
                   + Foam::name(cloud_.position[i]) + ", "
-                  + Foam::name(cloud_.position[j]) + ")",
-                    "place particles at least a diameter apart (centre to centre)"
+                  + Foam::name(cloud_.position[j]) + ")"
+                  + (settledBed ? " (a bed read from a restart may overlap by 5 %)" : ""),
+                    settledBed
+                  ? "settle the bed with stiffer contacts"
+                  : "place particles at least a diameter apart (centre to centre)"
                 );
             }
         }

@@ -1,0 +1,330 @@
+"""The liquefaction scene (openfoam-cases/liquefaction): its grains, its shaking table and
+the measurement of a shaken saturated bed (excess pore pressure, effective stress, r_u).
+
+Conventions: y is up, x the shaking direction, z the 2D scene's thickness."""
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ._errors import EkijokaError
+
+RHO_W, G = 1000.0, 9.81
+
+
+# --- the grains ------------------------------------------------------------------------
+
+def rain_lattice(n, width, spacing, seed, d_range, z, jitter=0.1):
+    """n grains on a square lattice (spacing apart, rows from the floor up) filling the
+    width, each shifted at random by up to jitter * (spacing - d_max) / 2 so that they
+    settle into a disordered packing, diameters uniform in d_range. Returns x, y, d."""
+    rng = np.random.default_rng(seed)
+    d_lo, d_hi = d_range
+    if spacing <= d_hi:
+        raise EkijokaError(f"grains: spacing {spacing} must exceed the largest diameter {d_hi}")
+    cols = int(width // spacing)
+    rows = -(-n // cols)
+    i, j = np.divmod(np.arange(n), cols)[1], np.divmod(np.arange(n), cols)[0]
+    free = jitter * (spacing - d_hi) / 2
+    x = (i + 0.5) * spacing + (width - cols * spacing) / 2 + rng.uniform(-free, free, n)
+    y = (j + 0.5) * spacing + rng.uniform(-free, free, n)
+    d = rng.uniform(d_lo, d_hi, n)
+    assert rows == j.max() + 1
+    return x, y, np.full(n, z), d
+
+
+def write_grains(path, x, y, z, d, density):
+    """A LIGGGHTS include: one create_atoms and one set per grain (tags 1..n)."""
+    lines = [f"# {len(x)} grains: d {d.min() * 1e3:.3f}-{d.max() * 1e3:.3f} mm, "
+             f"{density:g} kg/m^3 (ekijoka grains)"]
+    for k, (xi, yi, zi, di) in enumerate(zip(x, y, z, d), start=1):
+        lines.append(f"create_atoms 1 single {xi:.7f} {yi:.7f} {zi:.7f} units box")
+        lines.append(f"set atom {k} diameter {di:.7f} density {density:g}")
+    Path(path).write_text("\n".join(lines) + "\n")
+
+
+# --- the shaking ------------------------------------------------------------------------
+
+@dataclass
+class Shaking:
+    """a(t) = A env(t) sin(2 pi f (t - start)) along direction: env ramps linearly from 0
+    to 1 over the first rampCycles, stays 1, and back to 0 over the last ones."""
+    amplitude: float
+    frequency: float
+    cycles: float
+    ramp_cycles: float
+    start: float
+    direction: tuple
+
+    @classmethod
+    def read(cls, case):
+        from foamlib import FoamFile
+
+        path = Path(case) / "constant/shakingProperties"
+        if not path.is_file():
+            raise EkijokaError(f"{path}: not found; fix: write the shaking's amplitude, frequency, "
+                               "cycles, rampCycles, start and direction there")
+        d = FoamFile(path)
+        keys = {"amplitude": "amplitude 1.5;", "frequency": "frequency 10;", "cycles": "cycles 10;",
+                "rampCycles": "rampCycles 1;", "start": "start 0.2;", "direction": "direction (1 0 0);"}
+        values = {}
+        for k, example in keys.items():
+            if k not in d:
+                raise EkijokaError(f"{path}: {k}: missing required key; fix: add an entry like '{example}'")
+            values[k] = d[k]
+        unknown = set(d.keys()) - set(keys) - {"FoamFile"}
+        if unknown:
+            raise EkijokaError(f"{path}: {sorted(unknown)[0]}: unknown key; fix: valid keys are: {' '.join(keys)}")
+        s = cls(float(values["amplitude"]), float(values["frequency"]), float(values["cycles"]),
+                float(values["rampCycles"]), float(values["start"]), tuple(float(c) for c in values["direction"]))
+        if s.frequency <= 0 or s.cycles <= 0 or s.ramp_cycles < 0 or 2 * s.ramp_cycles > s.cycles:
+            raise EkijokaError(f"{path}: frequency, cycles, rampCycles: need f > 0, cycles > 0 and "
+                               "0 <= 2 rampCycles <= cycles; fix: e.g. cycles 10; rampCycles 1;")
+        n = np.linalg.norm(s.direction)
+        if n == 0 or abs(s.direction[1]) > 1e-12 * n:
+            raise EkijokaError(f"{path}: direction: must be horizontal and not zero; fix: direction (1 0 0);")
+        s.direction = tuple(np.asarray(s.direction) / n)
+        return s
+
+    @property
+    def end(self):
+        return self.start + self.cycles / self.frequency
+
+    def envelope(self, t):
+        c = (np.asarray(t, float) - self.start) * self.frequency   # cycles since the start
+        if self.ramp_cycles == 0:
+            env = np.ones_like(c)
+        else:
+            env = np.minimum(np.minimum(c, self.cycles - c) / self.ramp_cycles, 1.0)
+        return np.where((c >= 0) & (c <= self.cycles), np.clip(env, 0, 1), 0.0)
+
+    def acceleration(self, t):
+        """a(t) along the direction [m/s^2]."""
+        t = np.asarray(t, float)
+        return self.amplitude * self.envelope(t) * np.sin(2 * np.pi * self.frequency * (t - self.start))
+
+    def table(self, end_time, per_cycle=64):
+        """tabulatedAccelerationSource rows (t, a) from 0 to end_time: per_cycle rows per
+        cycle while shaking (its spline then follows the sine to 1e-4 of A), the ends of
+        the shaking, and two rows before and after it."""
+        t = np.linspace(self.start, self.end, int(round(self.cycles * per_cycle)) + 1)
+        # two rows of zeros a row apart on either side: the spline (four rows) then
+        # stays at zero outside the shaking but for the one row next to it
+        step = t[1] - t[0]
+        before = [0.0, self.start / 2] if self.start > 2 * step else [0.0]
+        before = [b for b in before if b < self.start - 2 * step] + [self.start - 2 * step, self.start - step]
+        after = [self.end + step, self.end + 2 * step, self.end + 1 / self.frequency,
+                 max(end_time, self.end + 2 / self.frequency)]
+        before = [b for b in before if b >= 0]
+        times = np.unique(np.concatenate([before, t, after]))
+        return times, self.acceleration(times)
+
+
+def write_table(case, end_time=None):
+    """constant/acceleration.dat from constant/shakingProperties, up to endTime."""
+    from foamlib import FoamFile
+
+    case = Path(case)
+    s = Shaking.read(case)
+    if end_time is None:
+        end_time = float(FoamFile(case / "system/controlDict")["endTime"])
+    times, a = s.table(end_time)
+    ex, ey, ez = s.direction
+    rows = "\n".join(f"({t:.9g} (({ai * ex:.9g} {ai * ey:.9g} {ai * ez:.9g}) (0 0 0) (0 0 0)))"
+                     for t, ai in zip(times, a))
+    out = case / "constant/acceleration.dat"
+    out.write_text("// a(t) of the container (ekijoka shaking-table, from constant/shakingProperties):\n"
+                   "// (t ((ax ay az) (Omega) (dOmega/dt)))\n(\n" + rows + "\n)\n")
+    return out, s
+
+
+# --- the measurement ------------------------------------------------------------------
+
+def read_series(case, name):
+    """A function object's time series (postProcessing/NAME/<start>/*.dat of a run and
+    its restarts, in time order; a restart's rows replace the ones it re-ran)."""
+    root = Path(case) / "postProcessing" / name
+    if not root.is_dir():
+        raise EkijokaError(f"{root}: not found; run the case first (its controlDict writes it)")
+    rows = []
+    for start in sorted(root.iterdir(), key=lambda p: float(p.name)):
+        files = sorted(start.glob("*.dat"))
+        if not files:
+            continue
+        data = np.loadtxt(files[0], comments="#", ndmin=2)
+        rows = [r for r in rows if r[0] < float(start.name) - 1e-12] + list(data)
+    if not rows:
+        raise EkijokaError(f"{root}: no data; run the case first")
+    return np.array(rows)
+
+
+def read_layers(path):
+    """LIGGGHTS fix ave/spatial output: steps, bin centres and per bin (count, values)."""
+    path = Path(path)
+    if not path.is_file():
+        raise EkijokaError(f"{path}: not found; run the case first (its deck's fix ave/spatial writes it)")
+    lines = [l for l in path.read_text().splitlines() if l.strip() and not l.startswith("#")]
+    steps, blocks, i = [], [], 0
+    while i < len(lines):
+        step, nbins = (int(w) for w in lines[i].split()[:2])
+        if i + 1 + nbins > len(lines):
+            break   # cut short by a kill
+        blocks.append(np.array([l.split() for l in lines[i + 1:i + 1 + nbins]], float))
+        steps.append(step)
+        i += 1 + nbins
+    steps = np.array(steps)
+    # a restarted run rewrites from its start: keep the last of each step
+    keep = np.array([k for k in range(len(steps)) if not (steps[k + 1:] <= steps[k]).any()], int)
+    blocks = np.array(blocks)[keep]
+    return steps[keep], blocks[0][:, 1], blocks[:, :, 2], blocks[:, :, 3:]
+
+
+def grain_densities(grains_file):
+    """The density of each tag, from the `set atom K diameter D density RHO` lines."""
+    rho = {}
+    for line in Path(grains_file).read_text().splitlines():
+        w = line.split()
+        if len(w) >= 7 and w[:2] == ["set", "atom"] and "density" in w[3:-1]:
+            rho[int(w[2])] = float(w[w.index("density", 3) + 1])
+    if not rho:
+        raise EkijokaError(f"{grains_file}: no 'set atom K ... density RHO' lines")
+    return rho
+
+
+def area_above(yc, r, y):
+    """Area of disks (centres yc, radii r) above the line at height y."""
+    h = np.clip((yc - y) / r, -1.0, 1.0)     # signed distance of the centre above, in radii
+    # the segment below the line has area r^2 (acos(h) - h sqrt(1 - h^2))
+    below = r**2 * (np.arccos(h) - h * np.sqrt(1 - h**2))
+    return np.pi * r**2 - below
+
+
+def bed_surface(frame, width, columns=20):
+    """Mean over `columns` strips of the top of the highest grain: the bed's surface."""
+    x, y, r = frame["x"], frame["y"], frame["radius"]
+    edges = np.linspace(0, width, columns + 1)
+    tops = [(y[m] + r[m]).max() for m in ((x >= a) & (x < b) for a, b in zip(edges[:-1], edges[1:])) if m.any()]
+    return float(np.mean(tops))
+
+
+def _deck_value(deck, command):
+    for line in Path(deck).read_text().splitlines():
+        w = line.split("#")[0].split()
+        if w and w[0] == command:
+            return w[1:]
+    raise EkijokaError(f"{deck}: no '{command}' command")
+
+
+def _piezometers(case):
+    """name -> (x0, y0, x1, y1) of each piezometer zone in system/topoSetDict."""
+    import re
+
+    text = (Path(case) / "system/topoSetDict").read_text()
+    zones = {}
+    for m in re.finditer(r"name\s+(piezo\d+);[^}]*box\s*\(([^)]*)\)\s*\(([^)]*)\)", text):
+        lo, hi = [float(v) for v in m.group(2).split()], [float(v) for v in m.group(3).split()]
+        zones[m.group(1)] = (lo[0], lo[1], hi[0], hi[1])
+    if not zones:
+        raise EkijokaError(f"{case}/system/topoSetDict: no piezo<N> boxToCell zones")
+    return dict(sorted(zones.items()))
+
+
+@dataclass
+class BedRecord:
+    """One shaken bed, measured: per piezometer (depth order) the time series of the
+    excess pore pressure, the effective stress of the layer around it and their ratios."""
+    name: str
+    shaking: Shaking
+    t: np.ndarray               # times of the stress layers [s]
+    heights: np.ndarray         # piezometer centres above the floor [m]
+    depths: np.ndarray          # below the bed's surface at the shaking's start [m]
+    u_e: np.ndarray             # (time, depth) excess pore pressure [Pa]
+    sigma_v: np.ndarray         # (time, depth) vertical effective stress (DEM) [Pa]
+    sigma_v0_fluid: np.ndarray  # buoyant weight above, of the disks the fluid sees [Pa]
+    sigma_v0_dem: np.ndarray    # buoyant weight above, of LIGGGHTS's spheres [Pa]
+    surface_t: np.ndarray
+    surface: np.ndarray         # bed surface [m]
+    solid_fraction: float       # area fraction of the bed at the start (2D)
+
+    @property
+    def r_u(self):
+        return self.u_e / self.sigma_v0_fluid
+
+    @property
+    def stress_ratio(self):
+        return self.sigma_v / self.sigma_v0_dem
+
+
+def measure_bed(case, name=None):
+    """Measure a finished (or running) bed of the liquefaction scene."""
+    from foamlib import FoamFile
+    from ._dump import read_dump
+
+    case = Path(case)
+    name = name or case.name
+    shaking = Shaking.read(case)
+    rho_f = float(FoamFile(case / "constant/transportProperties")["water"]["rho"])
+    g = float(np.linalg.norm(FoamFile(case / "constant/g")["value"]))
+    c = float(FoamFile(case / "constant/demProperties")["immersedBoundary"].get("fluidRadiusRatio", 1.0))
+    deck = case / "DEM/in.liggghts"
+    dt = float(_deck_value(deck, "timestep")[0])
+    frames = read_dump(case / "DEM/positions.dump")
+    f0 = frames[0]
+    width, thick = f0.hi[0] - f0.lo[0], f0.hi[2] - f0.lo[2]
+    rho_s_by_id = grain_densities(case / "DEM/grains.in")
+
+    # the bed at rest just before the shaking starts
+    times = np.array([f.step * dt for f in frames])
+    k0 = int(np.searchsorted(times, shaking.start, side="right")) - 1
+    rest = frames[max(k0, 0)]
+    rho_s = np.array([rho_s_by_id[int(i)] for i in rest["id"]])
+    R = rest["radius"]
+    zones = _piezometers(case)
+    heights = np.array([(b[1] + b[3]) / 2 for b in zones.values()])
+    surface0 = bed_surface(rest, width)
+    # buoyant weight per area above each height: the fluid sees disks of c R (its
+    # pore pressure carries theirs), LIGGGHTS's contacts carry spheres
+    sigma_v0_fluid = np.array([((rho_s - rho_f) * g * area_above(rest["y"], c * R, y)).sum()
+                               for y in heights]) / width
+    sphere_share = 4 * R / (3 * thick)      # sphere volume / (disk area x thickness)
+    sigma_v0_dem = np.array([((rho_s - rho_f) * g * area_above(rest["y"], R, y) * sphere_share).sum()
+                             for y in heights]) / width
+    x = rest["x"]
+    core = (x > 0.25 * width) & (x < 0.75 * width) & (rest["y"] > 0.1 * surface0) & (rest["y"] < 0.9 * surface0)
+    lo, hi = 0.1 * surface0 + 1e-3, 0.9 * surface0 - 1e-3
+    solid = (area_above(rest["y"][core], R[core], lo) - area_above(rest["y"][core], R[core], hi)).sum()
+    solid_fraction = float(solid / (0.5 * width * (hi - lo)))
+
+    # pore pressure in each zone: (<p> - <phiS> <phiS p>/<phiS>) / (1 - <phiS>)
+    water = read_series(case, "water")
+    level = np.interp(0.0, water[:, 0], water[:, 1]) / (width * thick)
+    series = {}
+    for zname in zones:
+        a, s = read_series(case, zname), read_series(case, zname + "Solid")
+        n = min(len(a), len(s))
+        a, s = a[:n], s[:n]
+        pore = (a[:, 1] - a[:, 2] * s[:, 1]) / (1 - a[:, 2])
+        series[zname] = (a[:, 0], pore)
+    rho_air = float(FoamFile(case / "constant/transportProperties")["air"]["rho"])
+    p_hs = rho_f * g * (level - heights) - rho_air * g * level
+
+    steps, centres, counts, values = read_layers(case / "DEM/layers.txt")
+    t = steps * dt
+    window = 10 * 32 * dt       # the deck's ave/spatial: 10 samples 32 steps apart
+    # middle half of the width, 4 mm bins (the deck's region and bins)
+    v_bin = 0.5 * width * (centres[1] - centres[0]) * thick
+    sigma_v = np.empty((len(t), len(heights)))
+    u_e = np.empty_like(sigma_v)
+    for j, (zname, y) in enumerate(zip(zones, heights)):
+        b = int(np.argmin(np.abs(centres - y)))
+        if abs(centres[b] - y) > 1e-6:
+            raise EkijokaError(f"{case}: piezometer {zname} at {y} m is not on a stress layer of "
+                               f"DEM/layers.txt (centres {centres[:4]} ...); fix: align them")
+        sigma_v[:, j] = -counts[:, b] * values[:, b, 1] / v_bin
+        tp, pore = series[zname]
+        # the pore pressure averaged over each stress layer's window
+        u_e[:, j] = [pore[(tp > ti - window) & (tp <= ti + 1e-12)].mean() - p_hs[j]
+                     if ((tp > ti - window) & (tp <= ti + 1e-12)).any() else np.nan for ti in t]
+    surface = np.array([bed_surface(f, width) for f in frames])
+    return BedRecord(name, shaking, t, heights, surface0 - heights, u_e, sigma_v, sigma_v0_fluid,
+                     sigma_v0_dem, times, surface, solid_fraction)

@@ -1,0 +1,119 @@
+"""ekijoka liquefaction RUN: the beds of a liquefaction run (RUN/loose, RUN/dense, or RUN
+itself when it is one bed): RUN/liquefaction.csv (bed, time, depth, u_excess,
+sigma_v_eff, r_u, ...), the goal table (printed, and RUN/liquefaction.md) and plots/:
+liquefaction_ru.png (r_u and sigma'_v / sigma'_v0 against time at each depth, with the
+shaking), liquefaction_settlement.png, liquefaction_frames.png."""
+from pathlib import Path
+
+import numpy as np
+
+from .. import _liquefaction
+from .._errors import EkijokaError
+
+
+def add_parser(sub):
+    p = sub.add_parser("liquefaction", help="excess pore pressure, effective stress and r_u of shaken beds")
+    p.add_argument("run_dir")
+
+
+def beds(run_dir):
+    run_dir = Path(run_dir)
+    found = [run_dir / b for b in ("loose", "dense") if (run_dir / b / "constant/shakingProperties").is_file()]
+    if not found and (run_dir / "constant/shakingProperties").is_file():
+        found = [run_dir]
+    if not found:
+        raise EkijokaError(f"{run_dir}: no bed (loose/, dense/ or a case with constant/shakingProperties); "
+                           "fix: run ./Allrun liquefaction first")
+    return found
+
+
+def write_csv(records, out):
+    lines = ["bed,time,depth,height,u_excess,sigma_v_eff,sigma_v0_fluid,sigma_v0_dem,r_u,sigma_ratio,"
+             "acceleration"]
+    for rec in records:
+        a = rec.shaking.acceleration(rec.t)
+        for i, t in enumerate(rec.t):
+            for j in range(len(rec.heights)):
+                lines.append(f"{rec.name},{t:.5f},{rec.depths[j]:.5f},{rec.heights[j]:.5f},{rec.u_e[i, j]:.4f},"
+                             f"{rec.sigma_v[i, j]:.4f},{rec.sigma_v0_fluid[j]:.4f},{rec.sigma_v0_dem[j]:.4f},"
+                             f"{rec.r_u[i, j]:.5f},{rec.stress_ratio[i, j]:.5f},{a[i]:.5f}")
+    Path(out).write_text("\n".join(lines) + "\n")
+
+
+def goals(rec):
+    """Per depth: the largest r_u and the smallest sigma'_v/sigma'_v0 while shaking, the
+    largest |r_u + sigma'_v/sigma'_v0 - 1| there (the two measures against the total
+    stress), and r_u before the shaking (the hydrostatic state)."""
+    s = rec.shaking
+    shaking = (rec.t > s.start) & (rec.t <= s.end)
+    before = rec.t <= s.start
+    rows = []
+    for j, depth in enumerate(rec.depths):
+        ru, sr = rec.r_u[:, j], rec.stress_ratio[:, j]
+        rows.append({"depth": depth, "ru_max": np.nanmax(ru[shaking]) if shaking.any() else np.nan,
+                     "sr_min": np.nanmin(sr[shaking]) if shaking.any() else np.nan,
+                     "total_err": np.nanmax(np.abs(ru + sr - 1)[shaking]) if shaking.any() else np.nan,
+                     "ru_rest": np.nanmax(np.abs(ru[before])) if before.any() else np.nan})
+    return rows
+
+
+def goal_table(records):
+    out = ["| bed | depth [mm] | sigma'_v0 [Pa] | max r_u shaking | min sigma'_v/sigma'_v0 | "
+           "max abs(r_u + ratio - 1) | abs(r_u) at rest |", "|---|---|---|---|---|---|---|"]
+    for rec in records:
+        for j, row in enumerate(goals(rec)):
+            out.append(f"| {rec.name} (solid {rec.solid_fraction:.3f}) | {row['depth'] * 1e3:.1f} | "
+                       f"{rec.sigma_v0_fluid[j]:.1f} | {row['ru_max']:.3f} | {row['sr_min']:.3f} | "
+                       f"{row['total_err']:.3f} | {row['ru_rest']:.4f} |")
+        settle = rec.surface[0] - rec.surface[-1]
+        out.append(f"| {rec.name} | surface | settlement {settle * 1e3:.2f} mm by t = {rec.surface_t[-1]:.2f} s | | | | |")
+    return "\n".join(out)
+
+
+def plot_ru(records, out):
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(3, len(records), figsize=(6 * len(records), 8), sharex=True, squeeze=False)
+    for k, rec in enumerate(records):
+        ts = np.linspace(0, rec.t[-1], 2000)
+        axes[0, k].plot(ts, rec.shaking.acceleration(ts), color="0.3", lw=0.8)
+        axes[0, k].set(ylabel="a [m/s^2]", title=f"{rec.name} bed (solid fraction {rec.solid_fraction:.3f})")
+        for j, depth in enumerate(rec.depths):
+            axes[1, k].plot(rec.t, rec.r_u[:, j], label=f"depth {depth * 1e3:.0f} mm")
+            axes[2, k].plot(rec.t, rec.stress_ratio[:, j], label=f"depth {depth * 1e3:.0f} mm")
+        axes[1, k].axhline(1, color="k", lw=0.6, ls="--")
+        axes[1, k].set(ylabel="r_u = u_e / sigma'_v0", ylim=(-0.2, 1.3))
+        axes[2, k].set(ylabel="sigma'_v / sigma'_v0", xlabel="time [s]", ylim=(-0.05, 1.6))
+        axes[1, k].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def plot_settlement(records, out):
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for rec in records:
+        ax.plot(rec.surface_t, (rec.surface[0] - rec.surface) * 1e3, label=rec.name)
+    s = records[0].shaking
+    ax.axvspan(s.start, s.end, color="0.9", label="shaking")
+    ax.set(xlabel="time [s]", ylabel="settlement of the surface [mm]")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def run(args):
+    run_dir = Path(args.run_dir)
+    records = [_liquefaction.measure_bed(b, name=b.name if b != run_dir else None) for b in beds(run_dir)]
+    write_csv(records, run_dir / "liquefaction.csv")
+    table = goal_table(records)
+    print(table)
+    (run_dir / "liquefaction.md").write_text(table + "\n")
+    plots = run_dir / "plots"
+    plots.mkdir(exist_ok=True)
+    plot_ru(records, plots / "liquefaction_ru.png")
+    plot_settlement(records, plots / "liquefaction_settlement.png")
+    print(f"ekijoka: {run_dir / 'liquefaction.csv'}, {run_dir / 'liquefaction.md'}, {plots}/liquefaction_*.png")
