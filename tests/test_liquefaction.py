@@ -1,0 +1,81 @@
+"""The liquefaction scene (issue 13, item 5) on a small bed: the shipped case and decks,
+narrowed to a 40 mm container of 240 grains (everything else as shipped).
+
+Before the shaking the saturated bed stays hydrostatic: its pore water carries no excess
+pressure (r_u below 1 %, no drift) and its skeleton carries its buoyant weight."""
+import re
+import subprocess
+
+import numpy as np
+import pytest
+
+from ekijoka import _liquefaction
+from ekijoka._cases import clone_case
+
+
+WIDTH, HEIGHT, GRAINS, LEVEL = 0.04, 0.032, 240, 0.0265
+PIEZOMETERS = (0.004, 0.008, 0.012, 0.016)     # on the deck's 4 mm stress layers
+
+
+def small_bed(root, env, *, bed="loose", end_time=0.06, shaking=None, nprocs=1):
+    """The scene's bed folder, narrowed: blockMesh, setFields and topoSet dictionaries
+    rewritten for WIDTH x HEIGHT, bedProperties' grains and box; then Allrun.bed."""
+    case = clone_case("liquefaction", root / "scene")
+    run = case / bed
+    run.mkdir()
+    for part in ("0.orig", "constant", "system", "DEM"):
+        subprocess.run(["cp", "-r", str(case / part), str(run)], check=True)
+    w, h = WIDTH * 1e3, HEIGHT * 1e3
+    bmd = run / "system/blockMeshDict"
+    text = bmd.read_text()
+    text = re.sub(r"vertices\s*\(.*?\);", f"vertices ((0 0 0) ({w} 0 0) ({w} {h} 0) (0 {h} 0) "
+                  f"(0 0 2.5) ({w} 0 2.5) ({w} {h} 2.5) (0 {h} 2.5));", text, flags=re.S)
+    text = re.sub(r"\(400 110 1\)", f"({round(w / 0.5)} {round(h / 0.5)} 1)", text)
+    bmd.write_text(text)
+    sfd = run / "system/setFieldsDict"
+    sfd.write_text(sfd.read_text().replace("(1 0.045 1)", f"(1 {LEVEL} 1)"))
+    zones = "\n".join(
+        f"    {{ name piezo{k + 1}; type cellZoneSet; action new; source boxToCell; "
+        f"box ({WIDTH / 2 - 0.006} {y - 0.002} -1) ({WIDTH / 2 + 0.006} {y + 0.002} 1); }}"
+        for k, y in enumerate(PIEZOMETERS))
+    tsd = run / "system/topoSetDict"
+    tsd.write_text(re.sub(r"actions\s*\(.*\);", "actions\n(\n" + zones + "\n);", tsd.read_text(), flags=re.S))
+    cd = run / "system/controlDict"
+    text = cd.read_text()
+    cd.write_text(re.sub(r"^endTime .*$", f"endTime {end_time};", text, flags=re.M))
+    bp = run / "constant/bedProperties"
+    text = bp.read_text()
+    for key, value in (("grains", GRAINS), ("width", WIDTH), ("height", HEIGHT)):
+        text = re.sub(rf"^{key}\s+[^;]*;", f"{key} {value};", text, flags=re.M)
+    bp.write_text(text)
+    sp = run / "constant/shakingProperties"
+    text = sp.read_text()
+    for key, value in (shaking or {"start": 10.0}).items():
+        text = re.sub(rf"^{key}\s+[^;]*;", f"{key} {value};", text, flags=re.M)
+    sp.write_text(text)
+    friction = {"loose": "0.8", "dense": "0.0"}[bed]
+    proc = subprocess.run(["sh", str(case / "Allrun.bed"), friction, "-np", str(nprocs)], cwd=run, env=env,
+                          capture_output=True, text=True, timeout=1800)
+    if proc.returncode != 0:
+        tail = "\n".join((proc.stdout + proc.stderr).splitlines()[-30:])
+        raise AssertionError(f"Allrun.bed failed in {run}:\n{tail}")
+    return run
+
+
+def test_saturated_bed_at_rest_stays_hydrostatic(tmp_path, foam_env):
+    """A loose bed of 240 grains (24 mm) under 2 mm of water, 0.06 s at rest: after the start
+    (the first 20 ms, while the IB takes hold of the grains) the excess pore pressure at
+    four depths stays under 1 % of sigma'_v0 and does not drift (change under 0.5 %),
+    and the skeleton's stress from LIGGGHTS's contacts carries the buoyant weight above
+    each depth to 15 % (walls carry some, the layers are 2 grains thick)."""
+    run = small_bed(tmp_path, foam_env)
+    rec = _liquefaction.measure_bed(run, "loose")
+    later = rec.t >= 0.02
+    print("depths", rec.depths, "sigma'_v0", rec.sigma_v0_fluid)
+    print("r_u\n", rec.r_u[later].T, "\nstress ratio\n", rec.stress_ratio[later].T)
+    assert later.sum() >= 3 and len(rec.depths) == 4 and (rec.depths > 0.006).all()
+    assert np.abs(rec.r_u[later]).max() < 0.01
+    assert np.abs(rec.r_u[later][-1] - rec.r_u[later][0]).max() < 0.005
+    assert np.abs(rec.stress_ratio[later] - 1).max() < 0.15
+    # the bed did not creep: its surface moved less than 1 % of a grain
+    assert abs(rec.surface[-1] - rec.surface[0]) < 2e-5
