@@ -71,6 +71,7 @@ SourceFiles
 #include "immersedBoundary.H"
 #include "sceneProperties.H"
 #include "runProgress.H"
+#include "frameAcceleration.H"
 #include "runGuards.H"
 
 namespace Foam
@@ -130,6 +131,8 @@ class demCoupling
         vectorField virtualMassForce_;  //!< its term in the last load sent
         vectorField virtualMassTorque_;
         labelList restoredIds_;    //!< the particles of the state read
+        frameAcceleration frame_;  //!< a shaken container (fvOptions)
+        vectorField frameForce_;   //!< -(m + m_V) a in the last load sent
         scalar couplingTime_;      //!< length of the last coupling interval
         stepTimes times_;
         runProgress progress_;
@@ -209,6 +212,10 @@ class demCoupling
             //- Bad input in the initial particles: overlaps, units
             void checkInitialParticles() const;
 
+            //- The deck reads its particles from a LIGGGHTS restart of its
+            //  own (a settled bed), not the solver's restartFile
+            bool readsSettledBed() const;
+
             //- The deck's periodic box against the mesh's cyclic patches,
             //  and a driving mean gradient without them (before receive)
             void checkPeriodic() const;
@@ -268,6 +275,13 @@ public:
         const particleCloud& cloud() const { return cloud_; }
 
         stepTimes& times() { return times_; }
+
+        //- Gravity in the container's frame now: g - a(t) (a shaken
+        //  container: the value its fvOption sets in this step's UEqn)
+        vector gravity() const
+        {
+            return g_ - frame_.value(mesh_.time().value());
+        }
 
         //- The immersedBoundary sub-dictionary, or nullptr (IB off)
         const dictionary* ibDict() const

@@ -145,6 +145,7 @@ void Foam::ekijoka::demCoupling::localise()
     angularAcceleration_ = byId(ids, angularAcceleration_, cloud_.id);
     virtualMassForce_ = byId(ids, virtualMassForce_, cloud_.id);
     virtualMassTorque_ = byId(ids, virtualMassTorque_, cloud_.id);
+    frameForce_ = byId(ids, frameForce_, cloud_.id);
     if (addedDensity_ <= 0)
     {
         acceleration_.clear();
@@ -183,12 +184,14 @@ void Foam::ekijoka::demCoupling::gatherCloud
     w[me] = vectorField(UIndirectList<vector>(cloud_.omega, mine));
     r[me] = scalarField(UIndirectList<scalar>(cloud_.radius, mine));
     rho[me] = scalarField(UIndirectList<scalar>(cloud_.density, mine));
-    // every rank's share of the loads (without the virtual-mass term)
+    // every rank's share of the loads (without the virtual-mass term and a
+    // shaken frame's inertial force)
     List<labelList> loadIds(nProcs);
     List<vectorField> F(nProcs), T(nProcs);
     loadIds[me] = cloud_.id;
     F[me] = cloud_.force;
     if (virtualMassForce_.size() == cloud_.size()) F[me] -= virtualMassForce_;
+    if (frameForce_.size() == cloud_.size()) F[me] -= frameForce_;
     T[me] = cloud_.torque;
     if (virtualMassTorque_.size() == cloud_.size()) T[me] -= virtualMassTorque_;
     Pstream::gatherList(ids);
