@@ -245,6 +245,7 @@ class BedRecord:
     surface_t: np.ndarray
     surface: np.ndarray         # bed surface [m]
     solid_fraction: float       # area fraction of the bed at the start (2D)
+    drainage: dict = None       # M, the permeability estimate, c_v, t_drain (see drainage())
 
     @property
     def r_u(self):
@@ -326,5 +327,61 @@ def measure_bed(case, name=None):
         u_e[:, j] = [pore[(tp > ti - window) & (tp <= ti + 1e-12)].mean() - p_hs[j]
                      if ((tp > ti - window) & (tp <= ti + 1e-12)).any() else np.nan for ti in t]
     surface = np.array([bed_surface(f, width) for f in frames])
+    mu = rho_f * float(FoamFile(case / "constant/transportProperties")["water"]["nu"])
+    drain = drainage(case, solid_fraction, c, R.mean(), mu, surface0, shaking.frequency, rho_f, g)
     return BedRecord(name, shaking, t, heights, surface0 - heights, u_e, sigma_v, sigma_v0_fluid,
-                     sigma_v0_dem, times, surface, solid_fraction)
+                     sigma_v0_dem, times, surface, solid_fraction, drain)
+
+
+def drainage(case, solid_fraction, c, radius, mu, height, frequency, rho_f=RHO_W, g=G):
+    """Terzaghi's drainage time of the bed, H^2 / c_v with c_v = k M / mu: M measured on the
+    DEM bed (DEM/modulus.dump, the median over its layers), k estimated by Gebart's
+    hexagonal array at the solid fraction the fluid sees (c^2 times the bed's). None
+    without the modulus test."""
+    if not (Path(case) / "DEM/modulus.dump").is_file():
+        return None
+    _, M = constrained_modulus(case, rho_f, g)
+    M = float(np.median(M))
+    k = float(gebart_hexagonal(c**2 * solid_fraction, c * radius))
+    return {"M": M, "k": k, "c_v": k * M / mu, "t_drain": height**2 * mu / (k * M),
+            "ratio": height**2 * mu / (k * M) * frequency}
+
+
+def constrained_modulus(case, rho_f=RHO_W, g=G, load=0.1, layer=0.004):
+    """The bed's constrained modulus M [Pa, LIGGGHTS's stresses] from DEM/in.modulus: the
+    grains' mean heights in `layer` bins of the middle half, before (DEM/bed.dump) and after
+    10 % more buoyant weight (DEM/modulus.dump); per pair of bins M = 0.1 sigma'_v0 / strain.
+    Returns (heights of the bins' midpoints, M per layer), the top layer left out."""
+    from ._dump import read_dump
+
+    case = Path(case)
+    def by_id(path):
+        f = read_dump(path)[-1]
+        order = np.argsort(f["id"])
+        return {k: v[order] for k, v in f.columns.items()}, f
+    before, frame = by_id(case / "DEM/bed.dump")
+    after, _ = by_id(case / "DEM/modulus.dump")
+    width, thick = frame.hi[0] - frame.lo[0], frame.hi[2] - frame.lo[2]
+    rho_s = np.array([grain_densities(case / "DEM/grains.in")[int(i)] for i in before["id"]])
+    y0, R, dy = before["y"], before["radius"], after["y"] - before["y"]
+    mid = (before["x"] > 0.25 * width) & (before["x"] < 0.75 * width)
+    top = bed_surface(frame, width)
+    edges = np.arange(0, top - layer, layer)
+    centres, disp = [], []
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        m = mid & (y0 >= lo) & (y0 < hi)
+        if m.sum() >= 5:
+            centres.append((lo + hi) / 2)
+            disp.append(dy[m].mean())
+    centres, disp = np.array(centres), np.array(disp)
+    ym = (centres[:-1] + centres[1:]) / 2
+    strain = -(disp[1:] - disp[:-1]) / (centres[1:] - centres[:-1])
+    sigma0 = np.array([((rho_s - rho_f) * g * area_above(y0, R, y) * 4 * R / (3 * thick)).sum()
+                       for y in ym]) / width
+    return ym, load * sigma0 / strain
+
+
+def gebart_hexagonal(solid_fraction, radius):
+    """Gebart (1992): permeability across a hexagonal array of cylinders [m^2]."""
+    c, phi_max = 16 / (9 * np.pi * np.sqrt(6)), np.pi / (2 * np.sqrt(3))
+    return c * (np.sqrt(phi_max / solid_fraction) - 1) ** 2.5 * radius**2

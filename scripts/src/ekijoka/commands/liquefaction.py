@@ -43,10 +43,11 @@ def write_csv(records, out):
 def goals(rec):
     """Per depth: the largest r_u and the smallest sigma'_v/sigma'_v0 while shaking, the
     largest |r_u + sigma'_v/sigma'_v0 - 1| there (the two measures against the total
-    stress), and r_u before the shaking (the hydrostatic state)."""
+    stress), and r_u before the shaking (the hydrostatic state, after the first 20 ms while
+    the IB takes hold of the grains)."""
     s = rec.shaking
     shaking = (rec.t > s.start) & (rec.t <= s.end)
-    before = rec.t <= s.start
+    before = (rec.t <= s.start) & (rec.t >= min(0.02, s.start / 2))   # after the start's transient
     rows = []
     for j, depth in enumerate(rec.depths):
         ru, sr = rec.r_u[:, j], rec.stress_ratio[:, j]
@@ -67,6 +68,15 @@ def goal_table(records):
                        f"{row['total_err']:.3f} | {row['ru_rest']:.4f} |")
         settle = rec.surface[0] - rec.surface[-1]
         out.append(f"| {rec.name} | surface | settlement {settle * 1e3:.2f} mm by t = {rec.surface_t[-1]:.2f} s | | | | |")
+    for rec in records:
+        d = rec.drainage
+        if d is None:
+            out.append(f"\n{rec.name}: no modulus test (DEM/modulus.dump): drainage time not estimated")
+            continue
+        out.append(f"\n{rec.name}: constrained modulus M = {d['M']:.3g} Pa (DEM, 10 % more weight), "
+                   f"permeability k = {d['k']:.3g} m^2 (estimate: Gebart's hexagonal cylinder array at the "
+                   f"solid fraction the fluid sees), c_v = k M / mu = {d['c_v']:.3g} m^2/s, "
+                   f"drainage time H^2 / c_v = {d['t_drain']:.3g} s = {d['ratio']:.2g} shaking periods")
     return "\n".join(out)
 
 
