@@ -17,7 +17,7 @@ WIDTH, HEIGHT, GRAINS, LEVEL = 0.04, 0.032, 240, 0.0265
 PIEZOMETERS = (0.004, 0.008, 0.012, 0.016)     # on the deck's 4 mm stress layers
 
 
-def small_bed(root, env, *, bed="loose", end_time=0.06, shaking=None, nprocs=1):
+def small_bed(root, env, *, bed="loose", end_time=0.06, shaking=None, nu=None, nprocs=1):
     """The scene's bed folder, narrowed: blockMesh, setFields and topoSet dictionaries
     rewritten for WIDTH x HEIGHT, bedProperties' grains and box; then Allrun.bed."""
     case = clone_case("liquefaction", root / "scene")
@@ -53,6 +53,9 @@ def small_bed(root, env, *, bed="loose", end_time=0.06, shaking=None, nprocs=1):
     for key, value in (shaking or {"start": 10.0}).items():
         text = re.sub(rf"^{key}\s+[^;]*;", f"{key} {value};", text, flags=re.M)
     sp.write_text(text)
+    if nu is not None:
+        tp = run / "constant/transportProperties"
+        tp.write_text(re.sub(r"(water\s*\{[^}]*nu\s+)[^;]*;", rf"\g<1>{nu};", tp.read_text()))
     friction = {"loose": "0.8", "dense": "0.0"}[bed]
     proc = subprocess.run(["sh", str(case / "Allrun.bed"), friction, "-np", str(nprocs)], cwd=run, env=env,
                           capture_output=True, text=True, timeout=1800)

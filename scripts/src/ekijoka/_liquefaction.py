@@ -158,12 +158,14 @@ def read_series(case, name):
     return np.array(rows)
 
 
-def read_layers(path):
-    """LIGGGHTS fix ave/spatial output: steps, bin centres and per bin (count, values)."""
-    path = Path(path)
-    if not path.is_file():
-        raise EkijokaError(f"{path}: not found; run the case first (its deck's fix ave/spatial writes it)")
-    lines = [l for l in path.read_text().splitlines() if l.strip() and not l.startswith("#")]
+def read_layers(dem_dir):
+    """LIGGGHTS fix ave/spatial output (DEM/layers.<first step>.txt, one per start of the
+    run, or DEM/layers.txt): steps, bin centres and per bin (count, values)."""
+    files = sorted(Path(dem_dir).glob("layers.*.txt"), key=lambda p: int(p.name.split(".")[1]))
+    files = files or [Path(dem_dir) / "layers.txt"]
+    if not files[0].is_file():
+        raise EkijokaError(f"{files[0]}: not found; run the case first (its deck's fix ave/spatial writes it)")
+    lines = [l for f in files for l in f.read_text().splitlines() if l.strip() and not l.startswith("#")]
     steps, blocks, i = [], [], 0
     while i < len(lines):
         step, nbins = (int(w) for w in lines[i].split()[:2])
@@ -309,7 +311,7 @@ def measure_bed(case, name=None):
     rho_air = float(FoamFile(case / "constant/transportProperties")["air"]["rho"])
     p_hs = rho_f * g * (level - heights) - rho_air * g * level
 
-    steps, centres, counts, values = read_layers(case / "DEM/layers.txt")
+    steps, centres, counts, values = read_layers(case / "DEM")
     t = steps * dt
     window = 10 * 32 * dt       # the deck's ave/spatial: 10 samples 32 steps apart
     # middle half of the width, 4 mm bins (the deck's region and bins)
