@@ -82,3 +82,28 @@ def test_saturated_bed_at_rest_stays_hydrostatic(tmp_path, foam_env):
     assert np.abs(rec.stress_ratio[later] - 1).max() < 0.15
     # the bed did not creep: its surface moved less than 1 % of a grain
     assert abs(rec.surface[-1] - rec.surface[0]) < 2e-5
+
+
+def test_shaking_table_follows_the_ramped_sine(tmp_path, foam_env):
+    """ekijoka shaking-table: the table is a(t) = A env(t) sin(2 pi f (t - start)) at its
+    rows, zero before and after the shaking, with the amplitude reached after the ramp;
+    a missing key is refused in one line naming the file, the key and the fix."""
+    case = clone_case("liquefaction", tmp_path / "case")
+    proc = subprocess.run(["ekijoka", "shaking-table", str(case)], env=foam_env, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    text = (case / "constant/acceleration.dat").read_text()
+    rows = re.findall(r"^\(([-0-9.e+]+) \(\(([-0-9.e+]+) ([-0-9.e+]+) ([-0-9.e+]+)\)", text, flags=re.M)
+    t, ax, ay = (np.array([float(r[k]) for r in rows]) for k in (0, 1, 2))
+    s = _liquefaction.Shaking.read(case)
+    assert (s.amplitude, s.frequency, s.cycles, s.start) == (1.5, 10.0, 10.0, 0.2)
+    assert np.abs(ax - s.amplitude * s.envelope(t) * np.sin(2 * np.pi * s.frequency * (t - s.start))).max() < 1e-8
+    assert np.abs(ay).max() == 0 and np.abs(ax[(t < s.start) | (t > s.end)]).max() == 0
+    full = (t > s.start + s.ramp_cycles / s.frequency) & (t < s.end - s.ramp_cycles / s.frequency)
+    assert ax[full].max() == pytest.approx(s.amplitude, rel=1e-3)
+    assert t[0] == 0 and t[-1] >= 2.0          # the whole run (endTime 2)
+    sp = case / "constant/shakingProperties"
+    sp.write_text(re.sub(r"^frequency .*$", "", sp.read_text(), flags=re.M))
+    proc = subprocess.run(["ekijoka", "shaking-table", str(case)], env=foam_env, capture_output=True, text=True)
+    lines = [l for l in proc.stderr.splitlines() if l.startswith("ekijoka: error:")]
+    assert proc.returncode == 1 and len(lines) == 1
+    assert "shakingProperties: frequency: missing required key; fix:" in lines[0]
