@@ -17,7 +17,8 @@ WIDTH, HEIGHT, GRAINS, LEVEL = 0.04, 0.032, 240, 0.0265
 PIEZOMETERS = (0.004, 0.008, 0.012, 0.016)     # on the deck's 4 mm stress layers
 
 
-def small_bed(root, env, *, bed="loose", end_time=0.06, shaking=None, nu=None, nprocs=1):
+def small_bed(root, env, *, bed="loose", end_time=0.06, shaking=None, nu=None, kn=None, delta_t=None,
+              nprocs=1):
     """The scene's bed folder, narrowed: blockMesh, setFields and topoSet dictionaries
     rewritten for WIDTH x HEIGHT, bedProperties' grains and box; then Allrun.bed."""
     case = clone_case("liquefaction", root / "scene")
@@ -42,7 +43,10 @@ def small_bed(root, env, *, bed="loose", end_time=0.06, shaking=None, nu=None, n
     tsd.write_text(re.sub(r"actions\s*\(.*\);", "actions\n(\n" + zones + "\n);", tsd.read_text(), flags=re.S))
     cd = run / "system/controlDict"
     text = cd.read_text()
-    cd.write_text(re.sub(r"^endTime .*$", f"endTime {end_time};", text, flags=re.M))
+    text = re.sub(r"^endTime .*$", f"endTime {end_time};", text, flags=re.M)
+    if delta_t is not None:
+        text = re.sub(r"^(deltaT|maxDeltaT)\s+.*$", rf"\g<1> {delta_t};", text, flags=re.M)
+    cd.write_text(text)
     bp = run / "constant/bedProperties"
     text = bp.read_text()
     for key, value in (("grains", GRAINS), ("width", WIDTH), ("height", HEIGHT)):
@@ -53,6 +57,10 @@ def small_bed(root, env, *, bed="loose", end_time=0.06, shaking=None, nu=None, n
     for key, value in (shaking or {"start": 10.0}).items():
         text = re.sub(rf"^{key}\s+[^;]*;", f"{key} {value};", text, flags=re.M)
     sp.write_text(text)
+    if kn is not None:
+        contacts = run / "DEM/contacts.in"
+        contacts.write_text(re.sub(r"(property/global kn peratomtypepair 1 )\S+", rf"\g<1>{kn}",
+                                   contacts.read_text()))
     if nu is not None:
         tp = run / "constant/transportProperties"
         tp.write_text(re.sub(r"(water\s*\{[^}]*nu\s+)[^;]*;", rf"\g<1>{nu};", tp.read_text()))

@@ -248,6 +248,7 @@ class BedRecord:
     surface: np.ndarray         # bed surface [m]
     solid_fraction: float       # area fraction of the bed at the start (2D)
     drainage: dict = None       # M, the permeability estimate, c_v, t_drain (see drainage())
+    path: Path = None           # the bed's folder
 
     @property
     def r_u(self):
@@ -332,7 +333,7 @@ def measure_bed(case, name=None):
     mu = rho_f * float(FoamFile(case / "constant/transportProperties")["water"]["nu"])
     drain = drainage(case, solid_fraction, c, R.mean(), mu, surface0, shaking.frequency, rho_f, g)
     return BedRecord(name, shaking, t, heights, surface0 - heights, u_e, sigma_v, sigma_v0_fluid,
-                     sigma_v0_dem, times, surface, solid_fraction, drain)
+                     sigma_v0_dem, times, surface, solid_fraction, drain, case)
 
 
 def drainage(case, solid_fraction, c, radius, mu, height, frequency, rho_f=RHO_W, g=G):

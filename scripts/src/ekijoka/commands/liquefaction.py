@@ -115,6 +115,52 @@ def plot_settlement(records, out):
     plt.close(fig)
 
 
+def plot_frames(records, out, panels=4):
+    """The grains of each bed at `panels` times (before, during, after the shaking),
+    coloured by each grain's vertical contact stress over sigma'_v0 at its height (the
+    dump's c_skeleton[2] over the grain's share of the layer, pi R^2 / solid fraction x
+    thickness): 1 where the skeleton carries the buoyant weight, 0 where the water does.
+    Without that column, by the grain's speed."""
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import EllipseCollection
+
+    from .._dump import read_dump
+
+    fig, axes = plt.subplots(panels, len(records), figsize=(7 * len(records), 2.0 * panels + 0.6),
+                             squeeze=False)
+    axes = axes.T       # one column per bed, time down
+    for k, rec in enumerate(records):
+        frames = read_dump(rec.path / "DEM/positions.dump")
+        s = rec.shaking
+        wanted = [s.start, s.start + 0.5 * (s.end - s.start), s.end, rec.surface_t[-1]]
+        shown = [int(np.argmin(np.abs(rec.surface_t - tw))) for tw in wanted[:panels]]
+        # one colour scale for the bed's panels
+        top_speed = max(np.percentile(np.hypot(frames[i]["vx"], frames[i]["vy"]), 99) for i in shown) * 1e3
+        for j, i in enumerate(shown):
+            f, ax = frames[i], axes[k, j]
+            x, y, r = f["x"], f["y"], f["radius"]
+            width, thick = f.hi[0] - f.lo[0], f.hi[2] - f.lo[2]
+            if "c_skeleton[2]" in f.columns:
+                share = np.pi * r**2 / rec.solid_fraction * thick
+                h0 = rec.depths + rec.heights        # the surface at the start
+                s0 = np.interp(y, rec.heights[::-1], rec.sigma_v0_dem[::-1])
+                # above the shallowest piezometer: sigma'_v0 linear to zero at the surface
+                top = y > rec.heights.min()
+                s0[top] = rec.sigma_v0_dem[-1] * np.clip((h0[0] - y[top]) / rec.depths[-1], 0.05, None)
+                value, label, lim = -f["c_skeleton[2]"] / share / s0, "grain's sigma'_yy / sigma'_v0", (0, 1.5)
+            else:
+                value, label, lim = np.hypot(f["vx"], f["vy"]) * 1e3, "speed [mm/s]", (0, top_speed)
+            coll = EllipseCollection(2 * r, 2 * r, 0, units="x", offsets=np.column_stack([x, y]),
+                                     transOffset=ax.transData, array=value, cmap="viridis")
+            coll.set_clim(*lim)
+            ax.add_collection(coll)
+            ax.set(xlim=(0, width), ylim=(0, 1.15 * rec.surface[0]), aspect="equal",
+                   title=f"{rec.name}, t = {rec.surface_t[i]:.2f} s", xticks=[], yticks=[])
+        fig.colorbar(coll, ax=axes[k, :].tolist(), label=label, shrink=0.6)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
 def run(args):
     run_dir = Path(args.run_dir)
     records = [_liquefaction.measure_bed(b, name=b.name if b != run_dir else None) for b in beds(run_dir)]
@@ -126,4 +172,5 @@ def run(args):
     plots.mkdir(exist_ok=True)
     plot_ru(records, plots / "liquefaction_ru.png")
     plot_settlement(records, plots / "liquefaction_settlement.png")
+    plot_frames(records, plots / "liquefaction_frames.png")
     print(f"ekijoka: {run_dir / 'liquefaction.csv'}, {run_dir / 'liquefaction.md'}, {plots}/liquefaction_*.png")
