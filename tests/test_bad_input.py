@@ -194,7 +194,7 @@ def test_negative_velocity_bound(tmp_path, foam_env):
 # of `ekijoka foam-error`, which is what these tests check.
 
 def condensed(case, env, nprocs=1, solver_np=None):
-    from ekijoka._foamerror import condense
+    from ekijoka.analysis.foam_error import condense
     run(["blockMesh"], case.root, env)
     if nprocs > 1:
         run(["decomposePar", "-force"], case.root, env)

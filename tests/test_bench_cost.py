@@ -8,8 +8,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from ekijoka._cases import repo_root
-from ekijoka._cost import PB_FRACTION, SolverRun, block_layout, cost_case, measure, parse_log, stock_case
+from ekijoka.cases.clone import repo_root
+from ekijoka.bench.cost import PB_FRACTION, SolverRun, block_layout, cost_case, measure, parse_log, stock_case
 
 REPO_DECK = "liggghts-inputs/particleBlock/in.liggghts"
 

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from ekijoka._block import shape
+from ekijoka.analysis.block import shape
 
 D = 0.04
 

@@ -11,7 +11,7 @@ import re
 import numpy as np
 import pytest
 
-from ekijoka._dambreak import METHODS, DamBreakRun
+from ekijoka.bench.dambreak import METHODS, DamBreakRun
 
 N = 4                 # cells per column width: 60 x 12 cells, h = 14 mm
 END = 1.0             # s of physical time

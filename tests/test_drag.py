@@ -1,5 +1,5 @@
 """The fixed sphere of `ekijoka bench-drag`, coarse: the drag coefficient at Re = 10."""
-from ekijoka._drag import run_drag, schiller_naumann
+from ekijoka.bench.drag import run_drag, schiller_naumann
 
 
 def test_fixed_sphere_drag_at_re_10(tmp_path, foam_env):

@@ -7,7 +7,7 @@ import re
 import numpy as np
 import pytest
 
-from ekijoka._foam import read_internal_field
+from ekijoka.readers.foam import read_internal_field
 from foamcase import DECK_FOOTER, BoxCase, deck_header, error_lines, run_solver
 
 D, RHO = 0.01, 2500.0
@@ -107,7 +107,7 @@ def test_particle_courant_number_adapts_with_adjust_time_step(tmp_path, foam_env
 
 def test_disk_the_fluid_sees_too_small_is_refused(tmp_path, foam_env):
     """2D, d/h = 4 but fluidRadiusRatio 0.5: the fluid's disk is 2 cells across < 2.31."""
-    from ekijoka._hardcases import IB, Particle, tank
+    from ekijoka.cases.hard import IB, Particle, tank
     hc = tank(tmp_path / "disk", "small disk", 0.1, 0.1, [Particle(0.05, 0.05)], end_time=2e-3,
               ib=IB.replace("{", "{ fluidRadiusRatio 0.5;", 1))
     line = single_error(run_solver(hc.root, foam_env, check=False))
@@ -188,7 +188,7 @@ def test_viscous_number_of_the_forcing_is_noted(tmp_path, foam_env, dt, noted):
     """ten Cate E1 (nu 3.8e-4 m^2/s) at d/h = 6: nu dt/h^2 = 0.06 passes, 0.12 is noted
     with the step that keeps it at 1/16 (E2 at d/h 8 settled 7 % slow at 0.125)."""
     from pathlib import Path
-    from ekijoka._settling import tencate_case
+    from ekijoka.bench.settling import tencate_case
     c = tencate_case(Path(tmp_path / "e1"), case="E1", res=6, end_time=dt, dt=dt)
     proc = run_solver(Path(c.root), foam_env)
     note = re.search(r"ekijoka: note: the viscous number nu deltaT/h\^2 is (\S+) .*deltaT (\S+) s keeps", proc.stdout)

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 import ekijoka
-from ekijoka._foam import read_internal_field, time_dirs
-from ekijoka._reference import reference_note
-from ekijoka._settling import floating_case, immersion_history, run_tencate, tencate_reference
+from ekijoka.readers.foam import read_internal_field, time_dirs
+from ekijoka.readers.reference import reference_note
+from ekijoka.bench.settling import floating_case, immersion_history, run_tencate, tencate_reference
 from foamcase import BoxCase, deck_header, run_solver
 
 RHO_W = 1000.0

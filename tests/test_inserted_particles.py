@@ -2,7 +2,7 @@
 they take part as the particles created at the start do."""
 import numpy as np
 
-from ekijoka._particles import read_particles
+from ekijoka.readers.particles import read_particles
 from foamcase import BoxCase, deck_header, run_solver
 
 H, NU = 1e-3, 1e-4          # 1 mm cells, a liquid 100 times as viscous as water

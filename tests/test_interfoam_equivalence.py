@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ekijoka._foam import read_internal_field
+from ekijoka.readers.foam import read_internal_field
 from foamcase import foam_file, run
 from test_scene_effects import progress, step_times
 

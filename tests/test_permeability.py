@@ -2,7 +2,7 @@
 coarse simple-cubic point against Zick & Homsy (1982)."""
 import pytest
 
-from ekijoka import _permeability as pm
+from ekijoka.bench import permeability as pm
 
 
 @pytest.fixture

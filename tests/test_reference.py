@@ -5,9 +5,9 @@ returns None, each curve's comparison says so in one line and nothing raises. No
 import numpy as np
 import pytest
 
-from ekijoka._dambreak import REFERENCE, A, T_SCALE, DamBreakRun, reference
-from ekijoka._reference import candidate_dir, reference_dir, reference_note
-from ekijoka._settling import (D_P, TENCATE_CASES, SettlingResult, _read_csv, tencate_arrival, tencate_case,
+from ekijoka.bench.dambreak import REFERENCE, A, T_SCALE, DamBreakRun, reference
+from ekijoka.readers.reference import candidate_dir, reference_dir, reference_note
+from ekijoka.bench.settling import (D_P, TENCATE_CASES, SettlingResult, _read_csv, tencate_arrival, tencate_case,
                                tencate_fluid, tencate_reference)
 from ekijoka.cli import main
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from conftest import REPO
-from ekijoka._repose import FLOOR, GRAIN, heap_from_dump, measure_heap, read_dump, read_parameters
+from ekijoka.analysis.repose import FLOOR, GRAIN, heap_from_dump, measure_heap, read_dump, read_parameters
 from ekijoka.cli import main
 
 DECK = REPO / "liggghts-inputs" / "angleOfRepose" / "in.angleOfRepose"

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import ekijoka
-from ekijoka._foam import read_internal_field
+from ekijoka.readers.foam import read_internal_field
 from foamcase import DECK_FOOTER, BoxCase, deck_header, error_lines, foam_file, run, run_solver
 
 REPO = Path(__file__).resolve().parents[1]

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import ekijoka
-from ekijoka._foam import read_internal_field, time_dirs
+from ekijoka.readers.foam import read_internal_field, time_dirs
 from foamcase import DECK_FOOTER, BoxCase, deck_header, run_solver
 
 W, H, T = 0.15, 0.12, 0.025     # tank [m]; thicker than d so LIGGGHTS's z images never touch

@@ -12,10 +12,10 @@ import subprocess
 import numpy as np
 import pytest
 
-from ekijoka._cases import clone_case
-from ekijoka._dambreak import A, DamBreakRun
-from ekijoka._foam import read_internal_field, time_dirs
-from ekijoka._methods import apply_preset
+from ekijoka.cases.clone import clone_case
+from ekijoka.bench.dambreak import A, DamBreakRun
+from ekijoka.readers.foam import read_internal_field, time_dirs
+from ekijoka.cases.methods import apply_preset
 
 ROUND_OFF = 1e-12
 

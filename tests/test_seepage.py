@@ -15,9 +15,9 @@ import shutil
 import numpy as np
 import pytest
 
-from ekijoka import _seepage
-from ekijoka._boxcase import run
-from ekijoka._cases import clone_case
+from ekijoka.analysis import seepage as _seepage
+from ekijoka.cases.box import run
+from ekijoka.cases.clone import clone_case
 
 D = 2e-3                 # grain diameter [m] (d/h = 4 as in the shipped case)
 WIDTH, HEIGHT = 0.024, 0.024
@@ -106,7 +106,7 @@ def test_the_analysis_pieces_on_made_up_data(tmp_path):
     """Without a run: the nearest periodic image in the overlap, Ergun's U_mf and the
     terminal speed as roots of their balances, and a resumed run's function-object files
     joined in time order."""
-    from ekijoka._dump import DumpFrame, closest_approach
+    from ekijoka.readers.dump import DumpFrame, closest_approach
 
     R, L = 1e-3, 0.012
     # two grains 1.9 R apart across the x patch, a third far away

@@ -24,8 +24,8 @@ Bounds shared by every case, and why:
 import numpy as np
 import pytest
 
-from ekijoka._boundedness import Grid, energies
-from ekijoka._hardcases import CASES, D, RHO_A, RHO_W, SIGMA, case_notes
+from ekijoka.analysis.boundedness import Grid, energies
+from ekijoka.cases.hard import CASES, D, RHO_A, RHO_W, SIGMA, case_notes
 
 pytestmark = pytest.mark.stability
 

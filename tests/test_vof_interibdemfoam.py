@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from ekijoka._foam import read_internal_field
+from ekijoka.readers.foam import read_internal_field
 from foamcase import run
 
 TUTORIAL = "tutorials/multiphase/interFoam/laminar/damBreak/damBreak"

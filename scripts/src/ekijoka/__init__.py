@@ -7,8 +7,8 @@ Library use::
     run.trajectory(1)["z"]
 """
 from ._errors import EkijokaError
-from ._particles import ParticleHistory, read_particles, read_particles_vtk
-from ._cases import clone_case, repo_root
+from .readers.particles import ParticleHistory, read_particles, read_particles_vtk
+from .cases.clone import clone_case, repo_root
 
 __all__ = [
     "EkijokaError",

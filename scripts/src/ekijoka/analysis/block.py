@@ -14,9 +14,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ._errors import EkijokaError
-from ._foam import read_internal_field, time_dirs
-from ._particles import read_particles
+from .._errors import EkijokaError
+from ..readers.foam import read_internal_field, time_dirs
+from ..readers.particles import read_particles
 
 SIDE = 0.8      # "side" particles start in the outer 20 % of the block's half width
 CENTRE = 0.25   # "centre" particles start in its central quarter (of the half width)

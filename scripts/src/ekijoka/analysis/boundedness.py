@@ -10,9 +10,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ._errors import EkijokaError
-from ._foam import read_internal_field, time_dirs
-from ._particles import read_particles
+from .._errors import EkijokaError
+from ..readers.foam import read_internal_field, time_dirs
+from ..readers.particles import read_particles
 
 FLOAT = r"([-+0-9.eE]+|nan|-?inf)"
 

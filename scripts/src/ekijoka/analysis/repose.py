@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._errors import EkijokaError
+from .._errors import EkijokaError
 
 GRAIN, FLOOR, SILO = 1, 2, 3
 

@@ -27,9 +27,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ._dump import closest_approach, read_dump
-from ._errors import EkijokaError
-from ._particles import read_particles
+from ..readers.dump import closest_approach, read_dump
+from .._errors import EkijokaError
+from ..readers.particles import read_particles
 
 G = 9.81
 COLUMNS = ("time", "U_superficial", "dp", "dp_over_weight", "bed_height", "porosity")

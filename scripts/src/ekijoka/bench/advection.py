@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._advection import AdvectionCase
+from ..cases.advection import AdvectionCase
 
 
 @dataclass(frozen=True)

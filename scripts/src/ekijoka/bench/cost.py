@@ -41,9 +41,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ._boxcase import foam_file, mpirun, run
-from ._cases import clone_case
-from ._errors import EkijokaError
+from ..cases.box import foam_file, mpirun, run
+from ..cases.clone import clone_case
+from .._errors import EkijokaError
 
 SOURCE = "particleBlock"
 D = 0.04                    # particle diameter [m] (particleBlock's deck)

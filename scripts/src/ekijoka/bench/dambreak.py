@@ -10,11 +10,11 @@ from pathlib import Path
 
 import numpy as np
 
-from ._boxcase import run
-from ._cases import clone_case
-from ._errors import EkijokaError
-from ._methods import PRESETS
-from ._reference import reference_file
+from ..cases.box import run
+from ..cases.clone import clone_case
+from .._errors import EkijokaError
+from ..cases.methods import PRESETS
+from ..readers.reference import reference_file
 
 A = 0.05715  # [m] column width a = 2.25 in (the case's blockMesh scale)
 G = 9.81

@@ -6,8 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ._boxcase import BoxCase, deck_header, foam_file, run_solver
-from ._particles import read_particles
+from ..cases.box import BoxCase, deck_header, foam_file, run_solver
+from ..readers.particles import read_particles
 
 D, U_IN, RHO = 0.01, 0.1, 1000.0
 # channel 12 d long, 6 d square, sphere 4 d from the inlet; slip side walls

@@ -39,10 +39,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ._boxcase import foam_file, run
-from ._errors import EkijokaError
-from ._foam import read_internal_field, time_dirs
-from ._particles import read_particles
+from ..cases.box import foam_file, run
+from .._errors import EkijokaError
+from ..readers.foam import read_internal_field, time_dirs
+from ..readers.particles import read_particles
 
 ARRAYS = ("sc", "fcc", "random", "square2d", "hex2d")
 THREE_D = ("sc", "fcc", "random")
@@ -486,7 +486,7 @@ def run_cell(cell: UnitCell, root, env, nprocs=1, timeout=None, ib="") -> Permea
 
 def run_case(cell: UnitCell, root, env, nprocs=1, timeout=None) -> PermeabilityResult:
     """Run the case written by write_case until steady; K from its last state."""
-    from ._boxcase import mpirun
+    from ..cases.box import mpirun
 
     root = Path(root)
     run(["blockMesh"], root, env)

@@ -13,11 +13,11 @@ from pathlib import Path
 
 import numpy as np
 
-from ._boxcase import DECK_FOOTER, BoxCase, deck_header, run_solver
-from ._errors import EkijokaError
-from ._foam import read_internal_field, time_dirs
-from ._particles import read_particles
-from ._reference import reference_file
+from ..cases.box import DECK_FOOTER, BoxCase, deck_header, run_solver
+from .._errors import EkijokaError
+from ..readers.foam import read_internal_field, time_dirs
+from ..readers.particles import read_particles
+from ..readers.reference import reference_file
 
 D_P, RHO_P = 0.015, 1120.0            # nylon sphere
 BOX = (0.1, 0.1, 0.16)                # m

@@ -17,8 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ._benchmark import write_csv
-from ._vofcase import BENCHMARKS, METHODS, VofCase, area_fractions, interface_thickness
+from .advection import write_csv
+from ..cases.vof import BENCHMARKS, METHODS, VofCase, area_fractions, interface_thickness
 
 MESHES = (32, 64, 128)
 COURANT = 0.5

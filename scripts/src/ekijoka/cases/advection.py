@@ -14,8 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ._errors import EkijokaError
-from ._foam import read_internal_field, time_dirs
+from .._errors import EkijokaError
+from ..readers.foam import read_internal_field, time_dirs
 
 HEADER = "FoamFile {{ version 2.0; format ascii; class {cls}; object {obj}; }}\n\n"
 AXES = "xyz"

@@ -4,7 +4,7 @@ import os
 import shutil
 from pathlib import Path
 
-from ._errors import EkijokaError
+from .._errors import EkijokaError
 
 
 def repo_root() -> Path:
@@ -12,7 +12,7 @@ def repo_root() -> Path:
     env = os.environ.get("EKIJOKA_DIR")
     if env:
         return Path(env)
-    return Path(__file__).resolve().parents[3]
+    return Path(__file__).resolve().parents[4]
 
 
 def clone_case(name: str, dest, root=None) -> Path:

@@ -11,9 +11,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ._boundedness import Grid, energies, fields_finite, max_overlaps, read_dump, read_log
-from ._boxcase import DECK_FOOTER, BoxCase, deck_header, foam_file, run, run_solver
-from ._particles import read_particles
+from ..analysis.boundedness import Grid, energies, fields_finite, max_overlaps, read_dump, read_log
+from .box import DECK_FOOTER, BoxCase, deck_header, foam_file, run, run_solver
+from ..readers.particles import read_particles
 
 RHO_W, RHO_A = 1000.0, 1.2
 TRANSPORT = ("water { transportModel Newtonian; nu 1e-06; rho 1000; }\n"

@@ -7,7 +7,7 @@ read the same entries. The user guide's "Numerical-method presets" explains each
 import subprocess
 from pathlib import Path
 
-from ._errors import EkijokaError
+from .._errors import EkijokaError
 
 # {preset: {dictionary file: {entry: value}}}; the entries are foamDictionary -set paths
 PRESETS = {

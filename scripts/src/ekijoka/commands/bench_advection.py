@@ -1,6 +1,6 @@
 """ekijoka bench-advection OUTDIR: smooth 1-D and 2-D advection, CUL against upwind and
 linearUpwind: errors, observed orders and wall times as a table and plots."""
-from .. import _benchmark
+from ..bench import advection as _benchmark
 
 
 def add_parser(sub):

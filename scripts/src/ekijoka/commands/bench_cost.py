@@ -41,7 +41,7 @@ A value the solver does not print is nan. The cases stay in OUTDIR/<2d|3d>_n<N>[
 import time
 from pathlib import Path
 
-from .._cost import DT, WARMUP, markdown_table, plot, run_benchmark, write_csv
+from ..bench.cost import DT, WARMUP, markdown_table, plot, run_benchmark, write_csv
 from .._errors import EkijokaError
 from .bench_settling import foam_env
 

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .._dambreak import METHODS, DamBreakRun, reference
+from ..bench.dambreak import METHODS, DamBreakRun, reference
 from .._errors import EkijokaError
 from .bench_settling import foam_env
 
@@ -51,7 +51,7 @@ def shifted_error(r: DamBreakRun):
     """The front error after the best delay T0 of the simulation (within +-1): Martin &
     Moyce's start (the gate's release) is uncertain, and numerical fronts lead it.
     Returns (rms [a], T0), nan without the reference curve."""
-    from .._dambreak import A, T_SCALE
+    from ..bench.dambreak import A, T_SCALE
     ref = reference()
     if ref is None:
         return (float("nan"), float("nan"))
@@ -140,7 +140,7 @@ def run(args):
     styles = itertools.cycle(["-", "--", ":", "-."])
     colors = {m: f"C{i}" for i, m in enumerate(args.methods)}
     ls = {n: s for n, s in zip(args.res, styles)}
-    from .._dambreak import A, T_SCALE
+    from ..bench.dambreak import A, T_SCALE
     for r in runs:
         tf = r.front()
         ax.plot(tf[:, 0] * T_SCALE, tf[:, 1] / A, ls[r.n], color=colors[r.method],

@@ -4,7 +4,7 @@ numbers and resolutions; drag coefficient against Schiller-Naumann and Clift-Gra
 import csv
 from pathlib import Path
 
-from .._drag import clift_grace_weber, run_drag, schiller_naumann
+from ..bench.drag import clift_grace_weber, run_drag, schiller_naumann
 from .bench_settling import foam_env
 
 

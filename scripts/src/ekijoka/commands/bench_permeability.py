@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import _permeability as pm
+from ..bench import permeability as pm
 from .._errors import EkijokaError
 from .bench_settling import foam_env
 

@@ -12,10 +12,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .._cases import repo_root
-from .._settling import (D_P, FLOAT, floating_case, immersion_history, run_tencate, tencate_arrival,
+from ..cases.clone import repo_root
+from ..bench.settling import (D_P, FLOAT, floating_case, immersion_history, run_tencate, tencate_arrival,
                          tencate_fluid, tencate_reference)
-from .._boxcase import run_solver
+from ..cases.box import run_solver
 
 
 def add_parser(sub):

@@ -1,9 +1,9 @@
 """ekijoka bench-vof OUTDIR: Zalesak's slotted disk and the Rider-Kothe single vortex
 for the volume-fraction methods MULES, isoAdvector, CUL, CULtangent (vofAdvectionFoam):
 shape error, volume error, boundedness, interface thickness and wall time."""
-from .. import _benchvof
+from ..bench import vof as _benchvof
 from .._errors import EkijokaError
-from .._vofcase import BENCHMARKS, METHODS
+from ..cases.vof import BENCHMARKS, METHODS
 
 
 def add_parser(sub):

@@ -6,9 +6,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import _block
-from .._foam import read_internal_field, time_dirs
-from .._particles import read_particles
+from ..analysis import block as _block
+from ..readers.foam import read_internal_field, time_dirs
+from ..readers.particles import read_particles
 
 
 def add_parser(sub):

@@ -1,5 +1,5 @@
 """ekijoka clone CASE DEST: copy a case and its LIGGGHTS deck into a run folder."""
-from .._cases import clone_case
+from ..cases.clone import clone_case
 
 
 def add_parser(sub):

@@ -13,10 +13,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .._block import shape
+from ..analysis.block import shape
 from .._errors import EkijokaError
-from .._foam import read_internal_field, time_dirs
-from .._particles import read_particles
+from ..readers.foam import read_internal_field, time_dirs
+from ..readers.particles import read_particles
 from .heights import vertical_axis
 
 

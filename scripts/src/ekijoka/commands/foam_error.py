@@ -4,7 +4,7 @@ import sys
 from pathlib import Path
 
 from .._errors import EkijokaError
-from .._foamerror import condense
+from ..analysis.foam_error import condense
 
 
 def add_parser(sub):

@@ -5,7 +5,7 @@ import csv
 from dataclasses import asdict
 from pathlib import Path
 
-from .._hardcases import CASES, case_notes
+from ..cases.hard import CASES, case_notes
 from .bench_settling import foam_env
 
 

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from .._errors import EkijokaError
-from .._particles import read_particles
+from ..readers.particles import read_particles
 
 
 def add_parser(sub):

@@ -1,6 +1,6 @@
 """ekijoka method NAME CASE_DIR: set a case's numerical method to a preset (ekijoka._methods:
 default, or seed: CULtangent interface, explicit bounded CUL momentum)."""
-from .._methods import PRESETS, apply_preset, preset_entries
+from ..cases.methods import PRESETS, apply_preset, preset_entries
 
 
 def add_parser(sub):

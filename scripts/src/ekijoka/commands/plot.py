@@ -1,7 +1,7 @@
 """ekijoka plot CASE_DIR: particle trajectories and velocities from particles.csv."""
 from pathlib import Path
 
-from .._particles import read_particles
+from ..readers.particles import read_particles
 
 
 def add_parser(sub):

@@ -8,8 +8,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import _seepage
-from .._dump import read_dump
+from ..analysis import seepage as _seepage
+from ..readers.dump import read_dump
 
 
 def add_parser(sub):

@@ -7,8 +7,8 @@ from pathlib import Path
 import numpy as np
 
 from .._errors import EkijokaError
-from .._foam import read_internal_field, time_dirs
-from .._particles import read_particles
+from ..readers.foam import read_internal_field, time_dirs
+from ..readers.particles import read_particles
 
 
 def add_parser(sub):

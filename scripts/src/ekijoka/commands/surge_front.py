@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .._dambreak import A, T_SCALE, DamBreakRun, reference
+from ..bench.dambreak import A, T_SCALE, DamBreakRun, reference
 
 
 def add_parser(sub):

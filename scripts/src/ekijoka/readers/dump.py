@@ -4,7 +4,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._errors import EkijokaError
+from .._errors import EkijokaError
 
 
 @dataclass

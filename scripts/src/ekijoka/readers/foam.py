@@ -3,7 +3,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._errors import EkijokaError
+from .._errors import EkijokaError
 
 
 def read_internal_field(path, n_cells=None) -> np.ndarray:

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._errors import EkijokaError
+from .._errors import EkijokaError
 
 COLUMNS = ("time id x y z vx vy vz wx wy wz fx fy fz tx ty tz radius density").split()
 

@@ -21,7 +21,7 @@ import os
 import sys
 from pathlib import Path
 
-from ._cases import repo_root
+from ..cases.clone import repo_root
 
 ENV = "EKIJOKA_REFERENCE"
 _noted = set()

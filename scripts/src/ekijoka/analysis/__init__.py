@@ -1,0 +1,1 @@
+"""What a finished run measured: the analyses behind `ekijoka block`, `repose`, `seepage`, `foam-error` and the stability suite."""

@@ -1,0 +1,1 @@
+"""Benchmarks: each `ekijoka bench-NAME` command runs bench/NAME.py."""
