@@ -2,7 +2,7 @@
 ekijoka._advection, shared with `ekijoka bench-advection`)."""
 import numpy as np
 
-from ekijoka.cases.advection import AdvectionCase
+from ekijoka.cases import AdvectionCase
 
 DT = 0.01  # every case uses this step; velocities are set from the wanted Courant number
 

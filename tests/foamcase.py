@@ -1,3 +1,3 @@
-"""The tests' case builder lives in the package (the benchmarks use it too)."""
-from ekijoka.cases.box import *  # noqa: F401,F403
-from ekijoka.cases.box import DECK_FOOTER, BoxCase, deck_header, error_lines, mpirun, run, run_solver  # noqa: F401
+"""The tests' case builder lives in the package (ekijoka.cases); this name is kept for
+test files that still import it (`from foamcase import BoxCase`)."""
+from ekijoka.cases import *  # noqa: F401,F403

@@ -3,8 +3,9 @@ import os
 import re
 
 import pytest
+from foamlib import FoamFile
 
-from foamcase import DECK_FOOTER, BoxCase, deck_header, error_lines, mpirun, run, run_solver
+from ekijoka.cases import DECK_FOOTER, BoxCase, deck_header, error_lines, mpirun, run, run_solver
 
 GOOD_DECK = (deck_header((0, 0, 0), (0.1, 0.1, 0.1)) + "create_atoms 1 single 0.05 0.05 0.05 units box\n"
              "set atom 1 diameter 0.01 density 2500\n" + DECK_FOOTER)
@@ -275,7 +276,5 @@ def test_mean_gradient_without_cyclic_patches(tmp_path, foam_env):
 
 def test_local_time_stepping_with_particles(tmp_path, foam_env):
     c = case(tmp_path)
-    schemes = c.root / "system/fvSchemes"
-    schemes.write_text(schemes.read_text().replace("ddtSchemes { default Euler; }",
-                                                   "ddtSchemes { default localEuler; }"))
+    FoamFile(c.root / "system/fvSchemes")["ddtSchemes", "default"] = "localEuler"
     expect_error(c, foam_env, "system/fvSchemes", "ddtSchemes.default", "localEuler", "Euler")

@@ -7,8 +7,10 @@ import subprocess
 
 import numpy as np
 import pytest
+from foamlib import FoamFile
 
-from ekijoka.cases.clone import repo_root
+from ekijoka.cases import repo_root
+from ekijoka.readers import last_frame
 from ekijoka.bench.cost import PB_FRACTION, SolverRun, block_layout, cost_case, measure, parse_log, stock_case
 
 REPO_DECK = "liggghts-inputs/particleBlock/in.liggghts"
@@ -24,10 +26,9 @@ def deck_particles(case):
 
 def mesh(case):
     """(tank lengths, cells) from the case's blockMeshDict."""
-    text = (case / "system/blockMeshDict").read_text()
-    verts = np.array(re.findall(r"\(([-0-9.e]+) ([-0-9.e]+) ([-0-9.e]+)\)", text.split("vertices", 1)[1])[:8],
-                     dtype=float)
-    cells = [int(v) for v in re.search(r"hex \([0-9 ]+\) \((\d+) (\d+) (\d+)\)", text).groups()]
+    mesh_dict = FoamFile(case / "system/blockMeshDict")
+    verts = np.asarray(mesh_dict["vertices"], dtype=float)
+    cells = [int(v) for v in mesh_dict["blocks"][2]]      # hex (0 .. 7) (nx ny nz) simpleGrading ...
     return verts.max(axis=0) - verts.min(axis=0), cells
 
 
@@ -52,17 +53,17 @@ def test_smallest_case_physics(tmp_path):
     assert 2.0 / 1.06 * max(ext[:2]) <= lx < 2.0 / 1.06 * max(ext[:2]) + h
     assert (c[:, 0] - d / 2).min() == pytest.approx(lx - (c[:, 0] + d / 2).max())        # centred
     assert (c[:, 1] + d / 2).max() == pytest.approx(0.85 * ly)
-    level = float(re.search(r"box \(-1 -1 -1\) \(\S+ (\S+) ", (case.root / "system/setFieldsDict")
-                            .read_text()).group(1))
+    (_, region), = FoamFile(case.root / "system/setFieldsDict")["regions"]
+    level = float(region["box"][1][1])
     assert level == pytest.approx(0.9 * ly, abs=h / 2) and level > (c[:, 1] + d / 2).max() + 2 * h
     assert np.all(c[:, 2] == pytest.approx(0.025))
     # a fixed step, the same for both solvers; no writes; the solver's default band
-    control = (case.root / "system/controlDict").read_text()
-    assert "adjustTimeStep no" in control and "endTime 0.006" in control
+    control = FoamFile(case.root / "system/controlDict")
+    assert control["adjustTimeStep"] is False and control["endTime"] == pytest.approx(0.006, rel=1e-12)
     assert "forcingBand" not in (case.root / "constant/demProperties").read_text()
     stock = stock_case(case.root, tmp_path / "stock")
     assert not (stock / "constant/demProperties").exists() and not (stock / "DEM").exists()
-    assert "application     interFoam;" in (stock / "system/controlDict").read_text()
+    assert FoamFile(stock / "system/controlDict")["application"] == "interFoam"
 
 
 def test_315_is_particleBlock(tmp_path, foam_env):
@@ -79,7 +80,7 @@ def test_315_is_particleBlock(tmp_path, foam_env):
     (run / "DEM").mkdir()
     subprocess.run(["/usr/bin/liggghts", "-in", "in.liggghts", "-log", "none", "-screen", "none"], cwd=run,
                    env=foam_env, check=True)
-    atoms = np.loadtxt((run / "atoms.dump").read_text().splitlines()[9:])[:, 1:]
+    atoms = last_frame(run / "atoms.dump").rows("x", "y", "z")
     ours = deck_particles(case.root)[1]
     order = lambda p: p[np.lexsort((p[:, 0], p[:, 1]))]
     np.testing.assert_allclose(order(ours), order(atoms), atol=1e-12)

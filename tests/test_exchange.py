@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import ekijoka
-from foamcase import DECK_FOOTER, BoxCase, deck_header, run_solver
+from ekijoka.cases import DECK_FOOTER, BoxCase, deck_header, run_solver
 
 G = 9.81
 
@@ -104,7 +104,7 @@ def test_writing_every_step_keeps_two_ranks_on_the_serial_path(tmp_path, foam_en
     liquid, with a write (and LIGGGHTS write_restart, which moves atoms between ranks) at
     every step: its speed on 2 ranks equals 1 rank's to 1e-8 of the throw (before the set-up
     after write_restart it differed by 2e-2: a moved atom's force stayed behind)."""
-    from ekijoka.readers.particles import read_particles
+    from ekijoka.readers import read_particles
     h, n, dt, v0 = 1e-3, 12, 5e-4, (0.12, 0.02, 0.0)
     runs = {}
     for nprocs in (1, 2):

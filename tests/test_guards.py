@@ -7,8 +7,8 @@ import re
 import numpy as np
 import pytest
 
-from ekijoka.readers.foam import read_internal_field
-from foamcase import DECK_FOOTER, BoxCase, deck_header, error_lines, run_solver
+from ekijoka.readers import read_internal_field
+from ekijoka.cases import DECK_FOOTER, BoxCase, deck_header, error_lines, run_solver
 
 D, RHO = 0.01, 2500.0
 MASS = RHO * math.pi / 6 * D**3

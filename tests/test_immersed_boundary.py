@@ -6,10 +6,9 @@ import numpy as np
 import pytest
 
 import ekijoka
-from ekijoka.readers.foam import read_internal_field, time_dirs
-from ekijoka.readers.reference import reference_note
+from ekijoka.readers import read_internal_field, reference_note, time_dirs
 from ekijoka.bench.settling import floating_case, immersion_history, run_tencate, tencate_reference
-from foamcase import BoxCase, deck_header, run_solver
+from ekijoka.cases import BoxCase, deck_header, run_solver
 
 RHO_W = 1000.0
 

@@ -2,8 +2,8 @@
 they take part as the particles created at the start do."""
 import numpy as np
 
-from ekijoka.readers.particles import read_particles
-from foamcase import BoxCase, deck_header, run_solver
+from ekijoka.readers import read_particles
+from ekijoka.cases import BoxCase, deck_header, run_solver
 
 H, NU = 1e-3, 1e-4          # 1 mm cells, a liquid 100 times as viscous as water
 DT = 5e-4                   # nu dt / h^2 = 0.05

@@ -6,8 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ekijoka.readers.foam import read_internal_field
-from foamcase import foam_file, run
+from ekijoka.readers import read_internal_field
+from ekijoka.cases import foam_file, run
 from test_scene_effects import progress, step_times
 
 TUTORIAL = "tutorials/multiphase/interFoam/laminar/damBreak/damBreak"

@@ -7,8 +7,8 @@ box: the discrete problems are the same, so every difference is the linear solve
 import numpy as np
 import pytest
 
-from ekijoka.cases.box import BoxCase, deck_header, run_solver, run
-from ekijoka.readers.particles import read_particles
+from ekijoka.cases import BoxCase, deck_header, run_solver, run
+from ekijoka.readers import read_particles
 
 H = 1e-3                # cell size [m]
 N = 12                  # cells per side of the periodic cube

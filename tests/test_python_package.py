@@ -5,7 +5,7 @@ import pytest
 
 import ekijoka
 from ekijoka.cli import main
-from foamcase import DECK_FOOTER, BoxCase, deck_header, run_solver
+from ekijoka.cases import DECK_FOOTER, BoxCase, deck_header, run_solver
 
 HEADER = "time,id,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz,radius,density\n"
 

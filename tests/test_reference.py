@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from ekijoka.bench.dambreak import REFERENCE, A, T_SCALE, DamBreakRun, reference
-from ekijoka.readers.reference import candidate_dir, reference_dir, reference_note
-from ekijoka.bench.settling import (D_P, TENCATE_CASES, SettlingResult, _read_csv, tencate_arrival, tencate_case,
+from ekijoka.readers import candidate_dir, reference_dir, reference_note
+from ekijoka.bench.settling import (D_P, TENCATE_CASES, SettlingResult, read_csv, tencate_arrival, tencate_case,
                                tencate_fluid, tencate_reference)
 from ekijoka.cli import main
 
@@ -86,7 +86,7 @@ def present_or_skip(curve):
 def test_published_table_matches_the_shared_case_file():
     """Where the folder is there: the numbers in the code are those of its ten Cate table."""
     present_or_skip("tenCate2002_cases.csv")
-    header, table = _read_csv(reference_dir() / "tenCate2002_cases.csv")
+    header, table = read_csv(reference_dir() / "tenCate2002_cases.csv")
     rows = {r[0]: dict(zip(header, r)) for r in table}
     assert sorted(rows) == sorted(TENCATE_CASES)
     for case, (rho, mu, u_inf) in TENCATE_CASES.items():

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from conftest import REPO
-from ekijoka.analysis.repose import FLOOR, GRAIN, heap_from_dump, measure_heap, read_dump, read_parameters
+from ekijoka.analysis.repose import FLOOR, GRAIN, heap_from_dump, measure_heap, read_final, read_parameters
 from ekijoka.cli import main
 
 DECK = REPO / "liggghts-inputs" / "angleOfRepose" / "in.angleOfRepose"
@@ -72,7 +72,7 @@ def small_heap(tmp_path_factory, foam_env):
 
 
 def test_small_real_heap(small_heap, capsys):
-    dump = read_dump(small_heap / "final.dump")
+    dump = read_final(small_heap / "final.dump")
     kind = dump["type"].astype(int)
     grains = kind == GRAIN
     d = 1e-3

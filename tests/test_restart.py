@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 import ekijoka
-from foamcase import DECK_FOOTER, BoxCase, error_lines, run, run_solver
+from ekijoka.cases import DECK_FOOTER, BoxCase, error_lines, run, run_solver
 
 W, H = 0.09, 0.06
 T = 0.025

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 import ekijoka
-from ekijoka.readers.foam import read_internal_field
-from foamcase import DECK_FOOTER, BoxCase, deck_header, error_lines, foam_file, run, run_solver
+from ekijoka.readers import read_dump, read_internal_field
+from ekijoka.cases import DECK_FOOTER, BoxCase, deck_header, error_lines, foam_file, run, run_solver
 
 REPO = Path(__file__).resolve().parents[1]
 DEM_DT = 1e-5
@@ -58,13 +58,8 @@ writeControl runTime; writeInterval 0.05;
 
 def read_frames(path):
     """The frames of a LIGGGHTS custom dump (id x y z vx vy vz), each sorted by id."""
-    lines, frames, i = path.read_text().splitlines(), [], 0
-    while i < len(lines):
-        n = int(lines[i + 3])
-        rows = np.array([l.split() for l in lines[i + 9:i + 9 + n]], dtype=float)
-        frames.append(rows[np.argsort(rows[:, 0])])
-        i += 9 + n
-    return frames
+    cols = ("id", "x", "y", "z", "vx", "vy", "vz")
+    return [f.rows(*cols, by_id=True) for f in read_dump(path, columns=cols)]
 
 
 def step_times(log):

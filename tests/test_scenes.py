@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 import ekijoka
-from ekijoka.readers.foam import read_internal_field, time_dirs
-from foamcase import DECK_FOOTER, BoxCase, deck_header, run_solver
+from ekijoka.readers import read_dump, read_internal_field, time_dirs
+from ekijoka.cases import DECK_FOOTER, BoxCase, deck_header, run_solver
 
 W, H, T = 0.15, 0.12, 0.025     # tank [m]; thicker than d so LIGGGHTS's z images never touch
 N = (45, 36)                    # h = 3.33 mm: d/h = 6, what the immersed boundary needs
@@ -35,25 +35,14 @@ def drop_case(root):
         + f"dump positions all custom {DUMP_EVERY} DEM/positions.dump id x y\n"
     props = 'deck "DEM/in.liggghts";\nimmersedBoundary { virtualMass 1.5; referenceDensity 1000; }\n'
     case = BoxCase(root, hi=(W, H, T), cells=(*N, 1), g=(0.0, -9.81, 0.0), empty_z=True,
-                   water_level=LEVEL, sigma=0.0, deck=deck, dem_properties=props,
-                   end_time=END, write_interval=0.01, delta_t=1e-3).write()
-    # BoxCase's water_level is a height along z; this tank is in x-y: water below y = LEVEL
-    (case.root / "system/setFieldsDict").write_text(
-        (case.root / "system/setFieldsDict").read_text().replace(
-            f"(1e3 1e3 {LEVEL!r})", f"(1e3 {LEVEL!r} 1e3)"))
+                   water_box=((-1e3, -1e3, -1e3), (1e3, LEVEL, 1e3)), sigma=0.0, deck=deck,
+                   dem_properties=props, end_time=END, write_interval=0.01, delta_t=1e-3).write()
     return case
 
 
-def read_dump(path):
-    """{step: rows} of a LIGGGHTS custom dump (columns as dumped: here id x y)."""
-    lines = path.read_text().splitlines()
-    frames, i = {}, 0
-    while i < len(lines):
-        step, n = int(lines[i + 1]), int(lines[i + 3])
-        rows = np.array([l.split() for l in lines[i + 9:i + 9 + n]], dtype=float).reshape(n, -1)
-        frames[step] = rows
-        i += 9 + n
-    return frames
+def positions(path, columns):
+    """{step: rows of the columns} of the deck's dump."""
+    return {f.step: f.rows(*columns) for f in read_dump(path, columns=columns)}
 
 
 def local_level(alpha, xs, i):
@@ -78,7 +67,7 @@ def dropped(tmp_path_factory, foam_env):
 def test_every_particle_stays_in_the_tank_and_apart(dropped):
     case, history = dropped
     assert history.times[-1] == pytest.approx(END)
-    frames = read_dump(case.root / "DEM/positions.dump")        # every 0.5 ms
+    frames = positions(case.root / "DEM/positions.dump", ("id", "x", "y"))      # every 0.5 ms
     assert max(frames) == round(END / 1e-5)
     closest = np.inf
     for step, rows in frames.items():
@@ -148,12 +137,9 @@ def drop_case_3d(root):
         + walls + atoms + DECK_FOOTER \
         + f"dump positions all custom {DUMP_EVERY} DEM/positions.dump id x y z\n"
     props = 'deck "DEM/in.liggghts";\nimmersedBoundary { virtualMass 1.5; referenceDensity 1000; }\n'
-    case = BoxCase(root, hi=(W3, H3, T3), cells=N3, g=(0.0, -9.81, 0.0), water_level=LEVEL3,
-                   sigma=0.0, deck=deck, dem_properties=props, end_time=END3,
-                   write_interval=0.02, delta_t=1e-3).write()
-    (case.root / "system/setFieldsDict").write_text(
-        (case.root / "system/setFieldsDict").read_text().replace(
-            f"(1e3 1e3 {LEVEL3!r})", f"(1e3 {LEVEL3!r} 1e3)"))
+    case = BoxCase(root, hi=(W3, H3, T3), cells=N3, g=(0.0, -9.81, 0.0),
+                   water_box=((-1e3, -1e3, -1e3), (1e3, LEVEL3, 1e3)), sigma=0.0, deck=deck,
+                   dem_properties=props, end_time=END3, write_interval=0.02, delta_t=1e-3).write()
     return case
 
 
@@ -167,7 +153,7 @@ def dropped_3d(tmp_path_factory, foam_env):
 def test_3d_spheres_stay_in_the_tank_and_apart(dropped_3d):
     case, history = dropped_3d
     assert history.times[-1] == pytest.approx(END3)
-    frames = read_dump(case.root / "DEM/positions.dump")
+    frames = positions(case.root / "DEM/positions.dump", ("id", "x", "y", "z"))
     assert max(frames) == round(END3 / 1e-5)
     for step, rows in frames.items():
         assert sorted(rows[:, 0].astype(int)) == sorted(PARTICLES3), step

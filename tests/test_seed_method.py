@@ -12,10 +12,9 @@ import subprocess
 import numpy as np
 import pytest
 
-from ekijoka.cases.clone import clone_case
+from ekijoka.cases import apply_preset, clone_case
 from ekijoka.bench.dambreak import A, DamBreakRun
-from ekijoka.readers.foam import read_internal_field, time_dirs
-from ekijoka.cases.methods import apply_preset
+from ekijoka.readers import read_internal_field, time_dirs
 
 ROUND_OFF = 1e-12
 

@@ -15,9 +15,8 @@ import shutil
 import numpy as np
 import pytest
 
-from ekijoka.analysis import seepage as _seepage
-from ekijoka.cases.box import run
-from ekijoka.cases.clone import clone_case
+from ekijoka.analysis import seepage
+from ekijoka.cases import clone_case, run
 
 D = 2e-3                 # grain diameter [m] (d/h = 4 as in the shipped case)
 WIDTH, HEIGHT = 0.024, 0.024
@@ -74,7 +73,7 @@ def small_bed(tmp_path_factory, foam_env):
 
 def test_fluidized_bed_carries_its_buoyant_weight(small_bed):
     """The pressure drop averaged over the fluidized, steady part equals W'/A to 4 %."""
-    info = _seepage.measure(small_bed)
+    info = seepage.measure(small_bed)
     t, u, dp = info["t_f"], info["u_s"], info["dp"]
     weight = info["weight"]
     late = t >= AVERAGE_FROM
@@ -106,7 +105,7 @@ def test_the_analysis_pieces_on_made_up_data(tmp_path):
     """Without a run: the nearest periodic image in the overlap, Ergun's U_mf and the
     terminal speed as roots of their balances, and a resumed run's function-object files
     joined in time order."""
-    from ekijoka.readers.dump import DumpFrame, closest_approach
+    from ekijoka.readers import DumpFrame, closest_approach
 
     R, L = 1e-3, 0.012
     # two grains 1.9 R apart across the x patch, a third far away
@@ -119,21 +118,21 @@ def test_the_analysis_pieces_on_made_up_data(tmp_path):
     frame.periodic = (False, False, False)
     assert closest_approach(frame)[0] == 0
     n, d, mu, rho, rho_s = 0.45, 2e-3, 1e-2, 1000.0, 2500.0
-    u = _seepage.ergun_umf(n, d, mu, rho, rho_s)
-    weight = (rho_s - rho) * _seepage.G * (1 - n)
-    assert abs(_seepage.ergun_dp_per_length(u, n, d, mu, rho) / weight - 1) < 1e-12
+    u = seepage.ergun_umf(n, d, mu, rho, rho_s)
+    weight = (rho_s - rho) * seepage.G * (1 - n)
+    assert abs(seepage.ergun_dp_per_length(u, n, d, mu, rho) / weight - 1) < 1e-12
     # Kozeny-Carman is Ergun's viscous term with 180 for 150
-    k = _seepage.kozeny_carman_permeability(n, d)
+    k = seepage.kozeny_carman_permeability(n, d)
     assert abs(mu / k / (150 * mu * (1 - n) ** 2 / (n ** 3 * d ** 2)) - 1.2) < 1e-12
-    ut = _seepage.schiller_naumann_terminal(d, rho_s, rho, mu / rho)
+    ut = seepage.schiller_naumann_terminal(d, rho_s, rho, mu / rho)
     re_t = ut * d * rho / mu
     cd = 24 / re_t * (1 + 0.15 * re_t ** 0.687)
-    assert abs(cd * 0.5 * rho * ut ** 2 * np.pi * d ** 2 / 4 / ((rho_s - rho) * _seepage.G * np.pi * d ** 3 / 6) - 1) < 1e-9
+    assert abs(cd * 0.5 * rho * ut ** 2 * np.pi * d ** 2 / 4 / ((rho_s - rho) * seepage.G * np.pi * d ** 3 / 6) - 1) < 1e-9
     # a run resumed from 0.2 s: its rows replace the first run's after 0.2
     for start, rows in (("0", [(0.1, 1.0), (0.2, 2.0), (0.3, 99.0)]), ("0.2", [(0.3, 3.0), (0.4, 4.0)])):
         f = tmp_path / "postProcessing/inletFlux" / start / "surfaceFieldValue.dat"
         f.parent.mkdir(parents=True)
         f.write_text("# Area          : 1.0e-04\n# Time sum(phi)\n" + "".join(f"{a} {b}\n" for a, b in rows))
-    t, v, header = _seepage.read_function_object(tmp_path, "inletFlux")
+    t, v, header = seepage.read_function_object(tmp_path, "inletFlux")
     assert list(t) == [0.1, 0.2, 0.3, 0.4] and list(v) == [1.0, 2.0, 3.0, 4.0]
-    assert _seepage.header_value(header, "Area") == 1e-4
+    assert seepage.header_value(header, "Area") == 1e-4

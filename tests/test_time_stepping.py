@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import ekijoka
-from foamcase import DECK_FOOTER, BoxCase, deck_header, run_solver
+from ekijoka.cases import DECK_FOOTER, BoxCase, deck_header, run_solver
 
 G = 9.81
 

@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from ekijoka.readers.foam import read_internal_field
-from foamcase import run
+from ekijoka.readers import read_internal_field
+from ekijoka.cases import run
 
 TUTORIAL = "tutorials/multiphase/interFoam/laminar/damBreak/damBreak"
 END = 0.05  # s: the column has started to collapse (alpha changes by > 0.5 somewhere)

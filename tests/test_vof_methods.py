@@ -7,7 +7,7 @@ test_vof_thinc.py."""
 import numpy as np
 import pytest
 
-from ekijoka.cases.vof import RIDER_KOTHE, VofCase, area_fractions, interface_thickness
+from ekijoka.cases import RIDER_KOTHE, VofCase, area_fractions, interface_thickness
 
 N = 32
 COURANT = 0.5

@@ -10,7 +10,7 @@ import pytest
 
 from ekijoka.bench.vof import run_one
 from ekijoka.bench.dambreak import A, DamBreakRun
-from ekijoka.cases.vof import RIDER_KOTHE, ZALESAK, VofCase, area_fractions
+from ekijoka.cases import RIDER_KOTHE, ZALESAK, VofCase, area_fractions
 
 ROUND_OFF = 1e-12  # the bound for volume (relative) and alpha; observed <= 1e-14
 

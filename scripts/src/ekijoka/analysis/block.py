@@ -31,35 +31,16 @@ def shape(x, y, d):
             (np.ptp(x) + d) / (np.ptp(y) + d))
 
 
-def read_dump_frames(path):
-    """{step: array of rows} of a LIGGGHTS custom dump with every snapshot, and the
-    column names."""
-    path = Path(path)
-    if not path.is_file():
-        raise EkijokaError(f"{path}: not found; run the case first")
-    lines = path.read_text().splitlines()
-    frames, cols, i = {}, None, 0
-    while i < len(lines):
-        if lines[i] != "ITEM: TIMESTEP":
-            raise EkijokaError(f"{path}:{i + 1}: expected 'ITEM: TIMESTEP'")
-        step, n = int(lines[i + 1]), int(lines[i + 3])
-        cols = lines[i + 8].split()[2:]
-        frames[step] = np.loadtxt(lines[i + 9:i + 9 + n], ndmin=2) if n else np.empty((0, len(cols)))
-        i += 9 + n
-    return frames, cols
-
-
-def closest_pair(frames, cols):
-    """(smallest centre distance over all frames, its step, the two ids)."""
-    ix, iy, iid = cols.index("x"), cols.index("y"), cols.index("id")
+def closest_pair(frames):
+    """(smallest in-plane centre distance over all dump frames, its step, the two ids)."""
     best = (np.inf, None, None)
-    for step, rows in frames.items():
-        x, y = rows[:, ix], rows[:, iy]
+    for frame in frames:
+        x, y, ids = frame["x"], frame["y"], frame["id"]
         dist = np.hypot(x[:, None] - x[None, :], y[:, None] - y[None, :])
         np.fill_diagonal(dist, np.inf)
         k = np.unravel_index(np.argmin(dist), dist.shape)
         if dist[k] < best[0]:
-            best = (dist[k], step, (int(rows[k[0], iid]), int(rows[k[1], iid])))
+            best = (dist[k], frame.step, (int(ids[k[0]]), int(ids[k[1]])))
     return best
 
 

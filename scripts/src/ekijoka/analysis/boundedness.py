@@ -215,17 +215,6 @@ def fields_finite(case_dir, grid: Grid, names=("alpha.water", "U", "p_rgh")) -> 
 
 # ---------------------------------------------------------------- overlaps
 
-def read_dump(path) -> dict:
-    """{step: rows} of a LIGGGHTS custom dump, the columns as dumped."""
-    lines = Path(path).read_text().splitlines()
-    frames, i = {}, 0
-    while i < len(lines):
-        step, n = int(lines[i + 1]), int(lines[i + 3])
-        frames[step] = np.array([l.split() for l in lines[i + 9:i + 9 + n]], dtype=float).reshape(n, -1)
-        i += 9 + n
-    return frames
-
-
 def frames_from_csv(path) -> dict:
     """postProcessing/particles.csv as frames of (id, x, y, z, radius), by write time."""
     hist = read_particles(path)

@@ -10,32 +10,15 @@ from pathlib import Path
 import numpy as np
 
 from .._errors import EkijokaError
+from ..readers.dump import last_frame
 
 GRAIN, FLOOR, SILO = 1, 2, 3
 
 
-def read_dump(path) -> dict:
-    """One snapshot of a LIGGGHTS `dump custom` / `write_dump custom` file, as one numpy
-    array per column (id, type, x, y, ...). Only the first snapshot is read."""
-    path = Path(path)
-    if not path.is_file():
-        raise EkijokaError(f"{path}: not found; run the case first (the deck writes it at the end)")
-    lines = path.read_text().splitlines()
-    try:
-        start = next(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
-        count = int(lines[lines.index("ITEM: NUMBER OF ATOMS") + 1])
-    except (StopIteration, ValueError, IndexError):
-        raise EkijokaError(f"{path}: not a LIGGGHTS custom dump (no 'ITEM: ATOMS' section)") from None
-    cols = lines[start].split()[2:]
-    rows = lines[start + 1:start + 1 + count]
-    if len(rows) != count:
-        raise EkijokaError(f"{path}:{start + 1}: {count} atoms announced, {len(rows)} found")
-    data = np.loadtxt(rows, ndmin=2) if rows else np.empty((0, len(cols)))
-    out = {c: data[:, k] for k, c in enumerate(cols)}
-    for need in ("type", "x", "y", "radius"):
-        if need not in out:
-            raise EkijokaError(f"{path}:{start + 1}: column '{need}' missing; dump 'id type x y z radius'")
-    return out
+def read_final(path):
+    """The deck's final state (`write_dump custom` at the end: one snapshot), with the
+    columns the heap needs."""
+    return last_frame(path, columns=("type", "x", "y", "radius"))
 
 
 def read_parameters(path) -> dict:
@@ -165,7 +148,7 @@ def measure_heap(x, y, radius, floor_top=0.0, x_min=None, x_max=None, bin_width=
     return Heap(xc, h, apex_x, height, flank("left"), flank("right"), grains=len(x))
 
 
-def heap_from_dump(dump: dict) -> Heap:
+def heap_from_dump(dump) -> Heap:
     """Measure the heap in a dump of the angleOfRepose deck: grains resting on the floor
     (above its top minus one radius, within its x extent, below the silo)."""
     kind = dump["type"].astype(int)

@@ -103,7 +103,7 @@ def read_column(case: Path) -> Column:
     up = int(np.argmax(np.abs(gravity)))
     g_sign = float(np.sign(gravity[up]))
     boundary = (case / "constant/polyMesh/boundary")
-    two_d = boundary.is_file() and re.search(r"type\s+empty;", boundary.read_text()) is not None
+    two_d = boundary.is_file() and any(p.get("type") == "empty" for _, p in FoamFile(boundary)[None])
     area = header_value(read_function_object(case, "inletFlux")[2], "Area")
     thickness = 0.0
     if two_d:

@@ -40,8 +40,10 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
+from foamlib import FoamFile
 
 from ..cases.box import foam_file, mpirun, run
+from ..cases.foamfile import write_field
 from ..cases.clone import clone_case
 from .._errors import EkijokaError
 
@@ -307,17 +309,16 @@ runTimeModifiable no;
 """)
     foam_file(root / "system/decomposeParDict",
               f"numberOfSubdomains {nprocs};\nmethod simple;\ncoeffs {{ n ({nprocs} 1 1); }}\n")
-    empty = "" if dims == 3 else " frontAndBack { type empty; }"
     shutil.rmtree(root / "0.orig", ignore_errors=True)
-    foam_file(root / "0/U", "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\nboundaryField {"
-              " walls { type noSlip; } atmosphere { type pressureInletOutletVelocity; value uniform (0 0 0); }"
-              f"{empty} }}\n", cls="volVectorField")
-    foam_file(root / "0/p_rgh", "dimensions [1 -1 -2 0 0 0 0];\ninternalField uniform 0;\nboundaryField {"
-              " walls { type fixedFluxPressure; value uniform 0; } atmosphere { type totalPressure; p0 uniform 0; }"
-              f"{empty} }}\n", cls="volScalarField")
-    foam_file(root / "0/alpha.water", "dimensions [0 0 0 0 0 0 0];\ninternalField uniform 0;\nboundaryField {"
-              " walls { type zeroGradient; } atmosphere { type inletOutlet; inletValue uniform 0; value uniform 0; }"
-              f"{empty} }}\n", cls="volScalarField")
+
+    def bc(walls, atmosphere):
+        return {"walls": walls, "atmosphere": atmosphere, **({} if dims == 3 else {"frontAndBack": {"type": "empty"}})}
+    write_field(root / "0/U", "volVectorField", [0, 1, -1, 0, 0, 0, 0], (0, 0, 0),
+                bc({"type": "noSlip"}, {"type": "pressureInletOutletVelocity", "value": np.zeros(3)}))
+    write_field(root / "0/p_rgh", "volScalarField", [1, -1, -2, 0, 0, 0, 0], 0,
+                bc({"type": "fixedFluxPressure", "value": 0.0}, {"type": "totalPressure", "p0": ("uniform", 0.0)}))
+    write_field(root / "0/alpha.water", "volScalarField", [0, 0, 0, 0, 0, 0, 0], 0,
+                bc({"type": "zeroGradient"}, {"type": "inletOutlet", "inletValue": 0.0, "value": 0.0}))
     props = root / "constant/demProperties"
     props.write_text(_default_band(props.read_text()))
     deck = root / "DEM/in.liggghts"
@@ -350,8 +351,7 @@ def stock_case(coupled: Path, dest: Path) -> Path:
                                                                  "postProcessing"))
     for name in ("constant/demProperties", "constant/sceneProperties"):
         (dest / name).unlink(missing_ok=True)
-    control = dest / "system/controlDict"
-    control.write_text(control.read_text().replace("application     interIbDemFoam;", "application     interFoam;"))
+    FoamFile(dest / "system/controlDict")["application"] = "interFoam"
     return dest
 
 

@@ -5,6 +5,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from foamlib import FoamFile
 
 from ..cases.box import BoxCase, deck_header, foam_file, run_solver
 from ..readers.particles import read_particles
@@ -48,14 +49,10 @@ def drag_case(root, re=10.0, res=6, end_time=None, nprocs=1):
                    transport=f"water {{ transportModel Newtonian; nu {nu!r}; rho {RHO}; }}\n"
                              f"air {{ transportModel Newtonian; nu {nu!r}; rho {RHO}; }}").write()
     r = case.root
-    bm = (r / "system/blockMeshDict").read_text()
-    bm = bm[:bm.index("boundary")] + """boundary (
- inlet { type patch; faces ((0 4 7 3)); }
- outlet { type patch; faces ((1 2 6 5)); }
- sides { type patch; faces ((0 1 5 4) (3 7 6 2) (0 3 2 1) (4 5 6 7)); }
-);
-"""
-    (r / "system/blockMeshDict").write_text(bm)
+    FoamFile(r / "system/blockMeshDict")["boundary"] = [
+        ("inlet", {"type": "patch", "faces": [[0, 4, 7, 3]]}),
+        ("outlet", {"type": "patch", "faces": [[1, 2, 6, 5]]}),
+        ("sides", {"type": "patch", "faces": [[0, 1, 5, 4], [3, 7, 6, 2], [0, 3, 2, 1], [4, 5, 6, 7]]})]
     foam_file(r / "0/U", f"""dimensions [0 1 -1 0 0 0 0];
 internalField uniform ({U_IN} 0 0);
 boundaryField {{ inlet {{ type fixedValue; value uniform ({U_IN} 0 0); }}
@@ -69,8 +66,8 @@ boundaryField { inlet { type zeroGradient; } outlet { type fixedValue; value uni
 internalField uniform 1;
 boundaryField { inlet { type fixedValue; value uniform 1; } outlet { type zeroGradient; } sides { type zeroGradient; } }
 """, cls="volScalarField")
-    fv = (r / "system/fvSolution").read_text().replace("pRefCell 0; pRefValue 0;", "")
-    (r / "system/fvSolution").write_text(fv)
+    with FoamFile(r / "system/fvSolution") as fv:     # the outlet fixes the pressure
+        del fv["PIMPLE", "pRefCell"], fv["PIMPLE", "pRefValue"]
     return case
 
 

@@ -37,7 +37,7 @@ TENCATE_CASES = {   # case: (rho_f, mu_f, u_inf)
 }
 
 
-def _read_csv(path):
+def read_csv(path):
     rows = [r for r in csv.reader(l for l in path.open() if not l.startswith("#"))]
     return rows[0], rows[1:]
 
@@ -60,7 +60,7 @@ def tencate_reference(case: str, what: str):
     path = reference_file(f"tenCate2002_{case}_*_{what}_vs_time.csv")
     if path is None:
         return None
-    _, rows = _read_csv(path)
+    _, rows = read_csv(path)
     data = np.array(rows, dtype=float)
     return data[np.argsort(data[:, 0])]
 

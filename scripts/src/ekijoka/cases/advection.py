@@ -16,21 +16,11 @@ import numpy as np
 
 from .._errors import EkijokaError
 from ..readers.foam import read_internal_field, time_dirs
+from .foamfile import foam_file, write_field
 
-HEADER = "FoamFile {{ version 2.0; format ascii; class {cls}; object {obj}; }}\n\n"
 AXES = "xyz"
 # blockMesh hex (0 1 2 3 4 5 6 7): the two faces normal to x, y and z
 FACES = {"x": ("(0 4 7 3)", "(1 2 6 5)"), "y": ("(0 1 5 4)", "(3 7 6 2)"), "z": ("(0 3 2 1)", "(4 5 6 7)")}
-
-
-def _foam_file(path: Path, body: str, cls="dictionary"):
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(HEADER.format(cls=cls, obj=path.name) + body)
-
-
-def _scalar_list(values) -> str:
-    values = np.asarray(values, dtype=float)
-    return "nonuniform List<scalar> %d\n(\n%s\n)" % (values.size, "\n".join(map(repr, values.tolist())))
 
 
 @dataclass
@@ -95,7 +85,7 @@ class AdvectionCase:
                 patches.append(f"{axis}Empty {{ type empty; faces ({lo} {hi}); }}")
                 types[f"{axis}Empty"] = "empty"
         vtext = " ".join("(%r %r %r)" % tuple(map(float, v)) for v in verts)
-        _foam_file(r / "system/blockMeshDict", f"""scale 1;
+        foam_file(r / "system/blockMeshDict", f"""scale 1;
 vertices ({vtext});
 blocks (hex (0 1 2 3 4 5 6 7) ({n[0]} {n[1]} {n[2]}) simpleGrading (1 1 1));
 boundary (
@@ -103,31 +93,29 @@ boundary (
 );
 """)
         end = self.steps * self.delta_t
-        _foam_file(r / "system/controlDict", f"""application culAdvectionFoam;
+        foam_file(r / "system/controlDict", f"""application culAdvectionFoam;
 libs ("libculSchemes.so");
 startFrom startTime; startTime 0; stopAt endTime; endTime {end!r};
 deltaT {self.delta_t!r}; writeControl timeStep; writeInterval {self.steps};
 purgeWrite 0; writeFormat ascii; writePrecision {self.write_precision}; writeCompression off;
 timeFormat general; timePrecision 12; runTimeModifiable no;
 """)
-        _foam_file(r / "system/fvSchemes", f"""ddtSchemes {{ default Euler; }}
+        foam_file(r / "system/fvSchemes", f"""ddtSchemes {{ default Euler; }}
 gradSchemes {{ default Gauss linear; }}
 divSchemes {{ default none; div(phi,T) {self.scheme}; }}
 laplacianSchemes {{ default Gauss linear corrected; }}
 interpolationSchemes {{ default linear; }}
 snGradSchemes {{ default corrected; }}
 """)
-        _foam_file(r / "system/fvSolution", f"""solvers {{ }}
+        foam_file(r / "system/fvSolution", f"""solvers {{ }}
 advection {{ directionalSplitting {'yes' if self.splitting else 'no'}; timeIntegration {self.integration}; }}
 """)
         px, py, pz = self.decomposition
-        _foam_file(r / "system/decomposeParDict",
+        foam_file(r / "system/decomposeParDict",
                    f"numberOfSubdomains {px * py * pz};\nmethod simple;\ncoeffs {{ n ({px} {py} {pz}); }}\n")
-        bf = "boundaryField\n{\n%s\n}\n" % "\n".join(f"    {p} {{ type {t}; }}" for p, t in types.items())
-        _foam_file(r / "0/T", f"dimensions [0 0 0 0 0 0 0];\ninternalField {_scalar_list(T0)};\n{bf}",
-                   cls="volScalarField")
-        _foam_file(r / "0/U", "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (%r %r %r);\n%s"
-                   % (*map(float, self.velocity), bf), cls="volVectorField")
+        bf = {p: {"type": t} for p, t in types.items()}
+        write_field(r / "0/T", "volScalarField", [0, 0, 0, 0, 0, 0, 0], T0, bf)
+        write_field(r / "0/U", "volVectorField", [0, 1, -1, 0, 0, 0, 0], self.velocity, bf)
         return self
 
     def run(self, env=None, nprocs=1, timeout=900):

@@ -7,12 +7,7 @@ import subprocess
 from dataclasses import dataclass, field
 from pathlib import Path
 
-HEADER = "FoamFile {{ version 2.0; format ascii; class {cls}; object {obj}; }}\n\n"
-
-
-def foam_file(path: Path, body: str, cls="dictionary"):
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(HEADER.format(cls=cls, obj=path.name) + body)
+from .foamfile import foam_file, write_field
 
 
 def deck_header(lo, hi, dt=1e-5, gravity=(0, 0, -1), g=9.81, periodic="f f f",
@@ -186,32 +181,34 @@ regions (boxToCell {{ box {box}; fieldValues (volScalarFieldValue alpha.water 1)
         scene = self.scene_text() if self.scene is None else self.scene
         if scene:
             foam_file(r / "constant/sceneProperties", scene)
-        # every field: cyclic on the pairs (a walls entry with no patch is ignored)
-        cyclic = ' "periodic.*" { type cyclic; }' if self.cyclic else ""
-        walls = ("boundaryField { walls { type %s; } frontAndBack { type empty; }" if self.empty_z
-                 else "boundaryField { walls { type %s; }") + cyclic + " }\n"
-        foam_file(r / "0/alpha.water", "dimensions [0 0 0 0 0 0 0];\ninternalField uniform %d;\n"
-                  % (1 if self.water else 0) + walls % "zeroGradient", cls="volScalarField")
-        foam_file(r / "0/p_rgh", "dimensions [1 -1 -2 0 0 0 0];\ninternalField uniform 0;\n"
-                  "boundaryField { walls { type fixedFluxPressure; value uniform 0; } %s%s}\n"
-                  % ("frontAndBack { type empty; } " if self.empty_z else "", cyclic),
-                  cls="volScalarField")
-        foam_file(r / "0/U", "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (%r %r %r);\n"
-                  % tuple(self.u0) + walls % "noSlip", cls="volVectorField")
+        write_field(r / "0/alpha.water", "volScalarField", [0, 0, 0, 0, 0, 0, 0], 1 if self.water else 0,
+                    self.boundary({"type": "zeroGradient"}))
+        write_field(r / "0/p_rgh", "volScalarField", [1, -1, -2, 0, 0, 0, 0], 0,
+                    self.boundary({"type": "fixedFluxPressure", "value": 0.0}))
+        write_field(r / "0/U", "volVectorField", [0, 1, -1, 0, 0, 0, 0], self.u0, self.boundary({"type": "noSlip"}))
         if self.single_phase:
-            self._single_phase_files(r, walls)
+            self._single_phase_files(r)
         if self.fv_options:
             foam_file(r / "system/fvOptions", self.fv_options)
         (r / "DEM").mkdir(exist_ok=True)
         (r / "DEM/in.liggghts").write_text(self.deck)
         return self
 
-    def _single_phase_files(self, r, walls):
+    def boundary(self, wall):
+        """A field's boundaryField: `wall` on the walls, empty front and back in 2D, cyclic
+        on the pairs (a walls entry with no patch is ignored)."""
+        out = {"walls": wall}
+        if self.empty_z:
+            out["frontAndBack"] = {"type": "empty"}
+        if self.cyclic:
+            out['"periodic.*"'] = {"type": "cyclic"}
+        return out
+
+    def _single_phase_files(self, r):
         """pimpleFoam's files in place of interFoam's: kinematic p, no volume fraction."""
         for name in ("0/alpha.water", "0/p_rgh", "system/setFieldsDict"):
             (r / name).unlink(missing_ok=True)
-        foam_file(r / "0/p", "dimensions [0 2 -2 0 0 0 0];\ninternalField uniform 0;\n"
-                  + walls % "zeroGradient", cls="volScalarField")
+        write_field(r / "0/p", "volScalarField", [0, 2, -2, 0, 0, 0, 0], 0, self.boundary({"type": "zeroGradient"}))
         foam_file(r / "constant/transportProperties",
                   f"transportModel Newtonian;\nnu {self.nu!r};\nrho {self.rho!r};\n")
         foam_file(r / "system/fvSchemes", """ddtSchemes { default Euler; }

@@ -10,9 +10,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from foamlib import FoamFile
 
-from ..analysis.boundedness import Grid, energies, fields_finite, max_overlaps, read_dump, read_log
-from .box import DECK_FOOTER, BoxCase, deck_header, foam_file, run, run_solver
+from ..analysis.boundedness import Grid, energies, fields_finite, max_overlaps, read_log
+from .box import DECK_FOOTER, BoxCase, deck_header, run, run_solver
+from .foamfile import write_field
+from ..readers.dump import read_dump
 from ..readers.particles import read_particles
 
 RHO_W, RHO_A = 1000.0, 1.2
@@ -95,7 +98,8 @@ class HardCase:
                      radius_ratio=self.info.get("fluid_radius_ratio", 1.0))
         pair = wall = 0.0
         if self.dumped:
-            frames = read_dump(self.root / "DEM/frames.dump")
+            frames = {f.step: f.rows("id", "x", "y", "z", "radius")
+                      for f in read_dump(self.root / "DEM/frames.dump", columns=("id", "x", "y", "z", "radius"))}
             pair, wall = max_overlaps(frames, self.walls, self.periodic)
         v = e.water_volume
         return Measured(
@@ -205,23 +209,21 @@ def shear_flow(root, rate=2.0, end_time=1.0, h=H_CELL) -> HardCase:
               h=h)
     hc.info.update(rate=rate)
     r, (nx, ny, _) = hc.root, hc.case.cells
-    foam_file(r / "system/blockMeshDict", (r / "system/blockMeshDict").read_text().split("\n\n", 1)[1]
-              .split("boundary")[0] + """boundary (
- left { type cyclic; neighbourPatch right; faces ((0 4 7 3)); }
- right { type cyclic; neighbourPatch left; faces ((1 2 6 5)); }
- walls { type wall; faces ((0 1 5 4) (3 7 6 2)); }
- frontAndBack { type empty; faces ((0 3 2 1) (4 5 6 7)); });
-""")
+    FoamFile(r / "system/blockMeshDict")["boundary"] = [
+        ("left", {"type": "cyclic", "neighbourPatch": "right", "faces": [[0, 4, 7, 3]]}),
+        ("right", {"type": "cyclic", "neighbourPatch": "left", "faces": [[1, 2, 6, 5]]}),
+        ("walls", {"type": "wall", "faces": [[0, 1, 5, 4], [3, 7, 6, 2]]}),
+        ("frontAndBack", {"type": "empty", "faces": [[0, 3, 2, 1], [4, 5, 6, 7]]})]
     y = (np.arange(ny) + 0.5) * H / ny
     u = np.repeat(rate * (y - H / 2), nx)
-    bc = "boundaryField { walls { type %s; } left { type cyclic; } right { type cyclic; } " \
-         "frontAndBack { type empty; } }\n"
-    foam_file(r / "0/U", "dimensions [0 1 -1 0 0 0 0];\ninternalField nonuniform List<vector> %d (%s);\n"
-              % (u.size, " ".join(f"({float(v)!r} 0 0)" for v in u)) + bc % "slip", cls="volVectorField")
-    foam_file(r / "0/alpha.water", "dimensions [0 0 0 0 0 0 0];\ninternalField uniform 1;\n"
-              + bc % "zeroGradient", cls="volScalarField")
-    foam_file(r / "0/p_rgh", "dimensions [1 -1 -2 0 0 0 0];\ninternalField uniform 0;\n"
-              + bc.replace("type %s;", "type fixedFluxPressure; value uniform 0;"), cls="volScalarField")
+
+    def bc(wall):
+        return {"walls": wall, "left": {"type": "cyclic"}, "right": {"type": "cyclic"},
+                "frontAndBack": {"type": "empty"}}
+    write_field(r / "0/U", "volVectorField", [0, 1, -1, 0, 0, 0, 0], np.c_[u, np.zeros_like(u), np.zeros_like(u)], bc({"type": "slip"}))
+    write_field(r / "0/alpha.water", "volScalarField", [0, 0, 0, 0, 0, 0, 0], 1, bc({"type": "zeroGradient"}))
+    write_field(r / "0/p_rgh", "volScalarField", [1, -1, -2, 0, 0, 0, 0], 0,
+                bc({"type": "fixedFluxPressure", "value": 0.0}))
     return hc
 
 

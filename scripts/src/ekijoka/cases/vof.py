@@ -12,24 +12,14 @@ import numpy as np
 
 from .._errors import EkijokaError
 from ..readers.foam import read_internal_field, time_dirs
+from .foamfile import foam_file, write_field
 
-HEADER = "FoamFile {{ version 2.0; format ascii; class {cls}; object {obj}; }}\n\n"
 METHODS = ("MULES", "isoAdvector", "CUL", "CULtangent")
 # Keys for every method in one dictionary: each method reads its own (vofAdvection.H).
 # MULES: explicit, one pass; nLimiterIter 10 because 3 (interFoam's usual) leaves
 # undershoots of 1e-4 here, and a second pass (nAlphaCorr 2) without MULESCorr is unbounded
 ALPHA_KEYS = ("nAlphaCorr 1; cAlpha 1; MULESCorr no; nLimiterIter 10; "
               "isoFaceTol 1e-8; surfCellTol 1e-8; nAlphaBounds 3; snapTol 1e-12; clip true;")
-
-
-def _foam_file(path: Path, body: str, cls="dictionary"):
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(HEADER.format(cls=cls, obj=path.name) + body)
-
-
-def _scalar_list(values) -> str:
-    values = np.asarray(values, dtype=float)
-    return "nonuniform List<scalar> %d\n(\n%s\n)" % (values.size, "\n".join(map(repr, values.tolist())))
 
 
 # --- shapes: indicator functions of (x, y) arrays -------------------------------------------
@@ -113,7 +103,7 @@ class VofCase:
         h = 1.0 / self.n
         z = h * self.layers
         front = "empty" if self.layers == 1 else "patch"
-        _foam_file(r / "system/blockMeshDict", f"""scale 1;
+        foam_file(r / "system/blockMeshDict", f"""scale 1;
 vertices ((0 0 0) (1 0 0) (1 1 0) (0 1 0) (0 0 {z!r}) (1 0 {z!r}) (1 1 {z!r}) (0 1 {z!r}));
 blocks (hex (0 1 2 3 4 5 6 7) ({self.n} {self.n} {self.layers}) simpleGrading (1 1 1));
 boundary (
@@ -127,32 +117,31 @@ frontAndBack {{ type {front}; faces ((0 3 2 1) (4 5 6 7)); }}
         for t in self.write_times:
             k = round(t / self.delta_t)
             write_every = int(np.gcd(write_every, k)) if k else write_every
-        _foam_file(r / "system/controlDict", f"""application vofAdvectionFoam;
+        foam_file(r / "system/controlDict", f"""application vofAdvectionFoam;
 startFrom startTime; startTime 0; stopAt endTime; endTime {end!r};
 deltaT {self.delta_t!r}; writeControl timeStep; writeInterval {write_every};
 purgeWrite 0; writeFormat ascii; writePrecision 17; writeCompression off;
 timeFormat general; timePrecision 12; runTimeModifiable no;
 """)
-        _foam_file(r / "system/fvSchemes", """ddtSchemes { default Euler; }
+        foam_file(r / "system/fvSchemes", """ddtSchemes { default Euler; }
 gradSchemes { default Gauss linear; }
 divSchemes { default none; div(phi,alpha) Gauss vanLeer; div(phirb,alpha) Gauss linear; }
 laplacianSchemes { default Gauss linear corrected; }
 interpolationSchemes { default linear; }
 snGradSchemes { default corrected; }
 """)
-        _foam_file(r / "system/fvSolution", f"""solvers
+        foam_file(r / "system/fvSolution", f"""solvers
 {{
     "alpha.water.*" {{ method {self.method}; nAlphaSubCycles 1; {ALPHA_KEYS} {self.extra_keys} }}
 }}
 prescribedVelocity {{ {self.velocity} }}
 """)
         px, py, pz = self.decomposition
-        _foam_file(r / "system/decomposeParDict",
+        foam_file(r / "system/decomposeParDict",
                    f"numberOfSubdomains {px * py * pz};\nmethod simple;\ncoeffs {{ n ({px} {py} {pz}); }}\n")
-        _foam_file(r / "0/alpha.water", "dimensions [0 0 0 0 0 0 0];\ninternalField %s;\n"
-                   "boundaryField { walls { type zeroGradient; } frontAndBack { type %s; } }\n"
-                   % (_scalar_list(np.tile(alpha0, self.layers)),
-                      "empty" if self.layers == 1 else "zeroGradient"), cls="volScalarField")
+        write_field(r / "0/alpha.water", "volScalarField", [0, 0, 0, 0, 0, 0, 0], np.tile(alpha0, self.layers),
+                    {"walls": {"type": "zeroGradient"},
+                     "frontAndBack": {"type": "empty" if self.layers == 1 else "zeroGradient"}})
         return self
 
     def run(self, env=None, nprocs=1, timeout=3600):

@@ -1,6 +1,6 @@
 """ekijoka bench-advection OUTDIR: smooth 1-D and 2-D advection, CUL against upwind and
 linearUpwind: errors, observed orders and wall times as a table and plots."""
-from ..bench import advection as _benchmark
+from ..bench import advection
 
 
 def add_parser(sub):
@@ -13,7 +13,7 @@ def add_parser(sub):
 
 def run(args):
     meshes = {1: (16, 32), 2: (16, 32)} if args.quick else None
-    rows = _benchmark.run_benchmark(args.outdir, meshes=meshes, keep_cases=args.keep_cases)
+    rows = advection.run_benchmark(args.outdir, meshes=meshes, keep_cases=args.keep_cases)
     print()
-    print(_benchmark.markdown_table(rows))
+    print(advection.markdown_table(rows))
     print(f"ekijoka: wrote {args.outdir}/results.csv, results.md, error_vs_cells.png, error_vs_walltime.png")

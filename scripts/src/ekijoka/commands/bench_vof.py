@@ -1,7 +1,7 @@
 """ekijoka bench-vof OUTDIR: Zalesak's slotted disk and the Rider-Kothe single vortex
 for the volume-fraction methods MULES, isoAdvector, CUL, CULtangent (vofAdvectionFoam):
 shape error, volume error, boundedness, interface thickness and wall time."""
-from ..bench import vof as _benchvof
+from ..bench import vof
 from .._errors import EkijokaError
 from ..cases.vof import BENCHMARKS, METHODS
 
@@ -30,8 +30,8 @@ def run(args):
     for m in methods:
         if m not in METHODS:
             raise EkijokaError(f"--methods: {m}: unknown; fix: use {','.join(METHODS)}")
-    rows = _benchvof.run_benchmark(args.outdir, meshes=meshes, methods=tuple(methods), benchmarks=names,
+    rows = vof.run_benchmark(args.outdir, meshes=meshes, methods=tuple(methods), benchmarks=names,
                                    keep_cases=args.keep_cases)
     print()
-    print(_benchvof.markdown_table(rows))
+    print(vof.markdown_table(rows))
     print(f"ekijoka: wrote {args.outdir}/results.csv, results.md, shapes.png, error_vs_walltime.png")

@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from ..analysis import block as _block
+from ..readers.dump import read_dump
 from ..readers.foam import read_internal_field, time_dirs
 from ..readers.particles import read_particles
 
@@ -124,7 +125,7 @@ def run(args):
     case = Path(args.case_dir)
     rows, info = _block.analyse(case)
     dump = case / "DEM" / "positions.dump"
-    closest = _block.closest_pair(*_block.read_dump_frames(dump)) if dump.is_file() else (np.inf, None, None)
+    closest = _block.closest_pair(read_dump(dump, columns=("id", "x", "y"))) if dump.is_file() else (np.inf, None, None)
     plots = case / "plots"
     plots.mkdir(exist_ok=True)
     np.savetxt(plots / "block.csv", rows, delimiter=",", header=",".join(_block.COLUMNS), comments="", fmt="%.6g")

@@ -4,10 +4,10 @@ marked → plots/heights.png of the first run (or --out). With --level it also p
 table per particle: when its bottom reaches the still level, its lowest centre after
 that, its mean centre height over the last --window seconds, its fastest descent and
 when (if) it comes to rest on the floor (centre within 5 % of d of y = R)."""
-import re
 from pathlib import Path
 
 import numpy as np
+from foamlib import FoamFile
 
 from .._errors import EkijokaError
 from ..readers.particles import read_particles
@@ -26,10 +26,9 @@ def vertical_axis(case: Path) -> int:
     path = case / "constant" / "g"
     if not path.is_file():
         raise EkijokaError(f"{path}: not found (is {case} a case folder?)")
-    m = re.search(r"value\s*\(([^)]*)\)", path.read_text())
-    if not m:
+    g = np.asarray(FoamFile(path).get("value", np.nan), dtype=float)
+    if g.shape != (3,) or not np.isfinite(g).all():
         raise EkijokaError(f"{path}: no 'value (gx gy gz);' entry")
-    g = np.array(m.group(1).split(), dtype=float)
     if not np.any(g):
         raise EkijokaError(f"{path}: gravity is zero, so there is no 'height'")
     return int(np.argmax(np.abs(g)))

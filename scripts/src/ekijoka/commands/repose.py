@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from .._errors import EkijokaError
-from ..analysis.repose import FLOOR, GRAIN, SILO, heap_from_dump, read_dump, read_parameters
+from ..analysis.repose import FLOOR, GRAIN, SILO, heap_from_dump, read_final, read_parameters
 
 # The seed's Table 1, grouped by the coefficient that varies (case 1 is the base)
 VARIATIONS = {"Cn": (1, 6, 7), "mu": (1, 2, 3), "Ks": (1, 4, 5), "Cs": (1, 8)}
@@ -43,7 +43,7 @@ def measure(runs):
     """One row per run (a case and a seed): the two flank angles and the heap."""
     rows = []
     for number, seed, folder in runs:
-        dump = read_dump(folder / "final.dump")
+        dump = read_final(folder / "final.dump")
         try:
             heap = heap_from_dump(dump)
         except EkijokaError as err:

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..analysis import seepage as _seepage
+from ..analysis import seepage
 from ..readers.dump import read_dump
 
 
@@ -35,7 +35,7 @@ def plot_dp(table, info, out):
     ax.plot(us * 1e3, mu * us * L0 / info["k_ref"], color="C3", lw=1,
             label=f"Darcy with {info['k_ref_name']} (n = {n0:.3f})")
     if not col.two_d:
-        erg = _seepage.ergun_dp_per_length(us, info["n_mf"], d, mu, rho) * info["height_mf"]
+        erg = seepage.ergun_dp_per_length(us, info["n_mf"], d, mu, rho) * info["height_mf"]
         ax.plot(us * 1e3, np.minimum(erg, info["weight"]), color="C2", lw=1.5,
                 label=f"Ergun (n = {info['n_mf']:.3f}) up to W'/A")
     ax.axvline(info["u_mf"] * 1e3, color="0.5", ls=":", lw=1, label=f"U_mf measured {info['u_mf'] * 1e3:.2f} mm/s")
@@ -85,7 +85,7 @@ def plot_frames(case, info, panels, out):
     rows = -(-len(pick) // cols)
     w = 15.0 / cols
     fig, axes = plt.subplots(rows, cols, figsize=(15, rows * (w * aspect + 0.8)), squeeze=False)
-    dt = _seepage.deck_timestep(case / "DEM/in.liggghts")
+    dt = seepage.deck_timestep(case / "DEM/in.liggghts")
     for ax, k in zip(axes.flat, pick):
         f = frames[k]
         x, h, r = f["x"], f[up], f["radius"]
@@ -122,12 +122,12 @@ def run(args):
 
     matplotlib.use("Agg")
     case = Path(args.run_dir)
-    table, info = _seepage.analyse(case)
-    np.savetxt(case / "seepage.csv", table, delimiter=",", header=",".join(_seepage.COLUMNS), comments="",
+    table, info = seepage.analyse(case)
+    np.savetxt(case / "seepage.csv", table, delimiter=",", header=",".join(seepage.COLUMNS), comments="",
                fmt="%.8g")
     plots = case / "plots"
     plots.mkdir(exist_ok=True)
-    text = _seepage.summary(info)
+    text = seepage.summary(info)
     (plots / "seepage.md").write_text(text)
     plot_dp(table, info, plots / "seepage_dp.png")
     plot_height(info, plots / "seepage_height.png")

@@ -1,4 +1,21 @@
-"""LIGGGHTS `dump custom` files: every snapshot with its step, its box and its columns."""
+"""LIGGGHTS `dump custom` and `write_dump custom` files: the one reader of them.
+
+A dump is a sequence of snapshots, each a 9-line header and one line per atom::
+
+    ITEM: TIMESTEP / <step> / ITEM: NUMBER OF ATOMS / <n> /
+    ITEM: BOX BOUNDS <xx yy zz flags> / <xlo xhi> / <ylo yhi> / <zlo zhi> /
+    ITEM: ATOMS <column names> / n rows
+
+Use::
+
+    from ekijoka.readers import read_dump, iter_dump, last_frame
+    for frame in iter_dump("DEM/positions.dump"):      # one snapshot at a time
+        frame.step, frame.lo, frame.hi, frame["x"]     # columns by name, as float arrays
+    frames = read_dump(path, columns=("id", "x", "y"))  # all of them; the columns checked
+    final = last_frame(path)
+
+A restarted run appends its own snapshots (steps may repeat); the last snapshot of a run
+killed while writing it is left out."""
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -6,11 +23,13 @@ import numpy as np
 
 from .._errors import EkijokaError
 
+HEADER_LINES = 9
+
 
 @dataclass
 class DumpFrame:
     """One snapshot: the DEM step, the box (lo, hi, periodic per axis) and the atoms'
-    columns by name."""
+    columns by name (float arrays, in the file's row order)."""
 
     step: int
     lo: np.ndarray
@@ -21,28 +40,59 @@ class DumpFrame:
     def __getitem__(self, name):
         return self.columns[name]
 
+    def __len__(self):
+        return len(next(iter(self.columns.values()), ()))
 
-def read_dump(path) -> list:
-    """The snapshots of a custom dump, in file order (a restarted run appends its own)."""
+    def rows(self, *names, by_id=False) -> np.ndarray:
+        """The named columns side by side, (n, len(names)), in file order or by_id."""
+        out = np.column_stack([self.columns[n] for n in names])
+        return out[np.argsort(self.columns["id"], kind="stable")] if by_id else out
+
+
+def iter_dump(path, columns=()):
+    """The snapshots of a custom dump one by one, in file order. columns: names every
+    snapshot must have (an error names the file, the line and the dump command to fix)."""
     path = Path(path)
     if not path.is_file():
         raise EkijokaError(f"{path}: not found; run the case first")
     lines = path.read_text().splitlines()
-    frames, i = [], 0
+    i = 0
     while i < len(lines):
-        if lines[i] != "ITEM: TIMESTEP" or i + 9 > len(lines):
-            raise EkijokaError(f"{path}:{i + 1}: expected 'ITEM: TIMESTEP' and a whole header")
+        if lines[i] != "ITEM: TIMESTEP" or i + HEADER_LINES > len(lines):
+            if i + HEADER_LINES > len(lines) and lines[i] == "ITEM: TIMESTEP":
+                return      # a header cut short: the run was killed while writing it
+            raise EkijokaError(f"{path}:{i + 1}: expected 'ITEM: TIMESTEP' and a whole header "
+                               "(is this a LIGGGHTS `dump custom` file?)")
         step, n = int(lines[i + 1]), int(lines[i + 3])
         flags = lines[i + 4].split()[3:]
         bounds = np.array([lines[i + 5 + k].split()[:2] for k in range(3)], dtype=float)
-        cols = lines[i + 8].split()[2:]
-        if i + 9 + n > len(lines):
-            break   # the last snapshot of a run killed while writing it
-        rows = np.loadtxt(lines[i + 9:i + 9 + n], ndmin=2) if n else np.empty((0, len(cols)))
-        frames.append(DumpFrame(step, bounds[:, 0], bounds[:, 1], tuple(f == "pp" for f in flags),
-                                {c: rows[:, k] for k, c in enumerate(cols)}))
-        i += 9 + n
-    return frames
+        names = lines[i + 8].split()[2:]
+        for need in columns:
+            if need not in names:
+                raise EkijokaError(f"{path}:{i + 9}: column '{need}' missing; dump custom ... "
+                                   f"{' '.join(columns)}")
+        if i + HEADER_LINES + n > len(lines):
+            return      # the last snapshot of a run killed while writing it
+        body = lines[i + HEADER_LINES:i + HEADER_LINES + n]
+        rows = np.loadtxt(body, ndmin=2) if n else np.empty((0, len(names)))
+        yield DumpFrame(step, bounds[:, 0], bounds[:, 1], tuple(f == "pp" for f in flags),
+                        {c: rows[:, k] for k, c in enumerate(names)})
+        i += HEADER_LINES + n
+
+
+def read_dump(path, columns=()) -> list:
+    """Every snapshot of a custom dump, in file order (see iter_dump)."""
+    return list(iter_dump(path, columns))
+
+
+def last_frame(path, columns=()) -> DumpFrame:
+    """The last whole snapshot of a dump (e.g. the state a `write_dump` wrote at the end)."""
+    frame = None
+    for frame in iter_dump(path, columns):
+        pass
+    if frame is None:
+        raise EkijokaError(f"{path}: no snapshot in the file; run the case to its end first")
+    return frame
 
 
 def closest_approach(frame: DumpFrame):
