@@ -3,8 +3,10 @@ culAdvectionFoam refuses bad controls with one clear line."""
 import subprocess
 
 import numpy as np
+from foamlib import FoamFile
 
 from advectioncase import periodic_case
+from ekijoka.cases import foam_file
 
 
 def write_case(tmp_path, **kw):
@@ -21,16 +23,11 @@ def run(cmd, case, env):
 def test_stock_scalar_transport_foam_loads_cul(tmp_path, foam_env):
     case = write_case(tmp_path)
     root = case.root
-    (root / "constant").mkdir(exist_ok=True)
-    (root / "constant/transportProperties").write_text(
-        "FoamFile { version 2.0; format ascii; class dictionary; object transportProperties; }\n"
-        "DT 0;\n")
-    (root / "system/fvSolution").write_text(
-        "FoamFile { version 2.0; format ascii; class dictionary; object fvSolution; }\n"
-        "solvers { T { solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; } }\n"
-        "SIMPLE { nNonOrthogonalCorrectors 0; }\n")
-    controls = (root / "system/controlDict").read_text().replace("culAdvectionFoam", "scalarTransportFoam")
-    (root / "system/controlDict").write_text(controls)
+    foam_file(root / "constant/transportProperties", {"DT": 0})
+    foam_file(root / "system/fvSolution", {
+        "solvers": {"T": {"solver": "PBiCGStab", "preconditioner": "DILU", "tolerance": 1e-12, "relTol": 0}},
+        "SIMPLE": {"nNonOrthogonalCorrectors": 0}})
+    FoamFile(root / "system/controlDict")["application"] = "scalarTransportFoam"
     assert run(["blockMesh"], case, foam_env).returncode == 0
     proc = run(["scalarTransportFoam"], case, foam_env)
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
@@ -41,8 +38,7 @@ def test_stock_scalar_transport_foam_loads_cul(tmp_path, foam_env):
 
 def test_without_libs_the_scheme_is_unknown(tmp_path, foam_env):
     case = write_case(tmp_path)
-    controls = (case.root / "system/controlDict").read_text().replace('libs ("libculSchemes.so");', "")
-    (case.root / "system/controlDict").write_text(controls)
+    del FoamFile(case.root / "system/controlDict")["libs"]
     assert run(["blockMesh"], case, foam_env).returncode == 0
     proc = run(["culAdvectionFoam"], case, foam_env)
     assert proc.returncode != 0
@@ -59,8 +55,9 @@ def test_rk3_with_cul_is_refused(tmp_path, foam_env):
 
 def test_unknown_advection_key_is_refused(tmp_path, foam_env):
     case = write_case(tmp_path)
-    solution = (case.root / "system/fvSolution").read_text().replace("directionalSplitting", "directionalSpliting")
-    (case.root / "system/fvSolution").write_text(solution)
+    with FoamFile(case.root / "system/fvSolution") as solution:     # a misspelt key
+        solution["advection", "directionalSpliting"] = solution["advection", "directionalSplitting"]
+        del solution["advection", "directionalSplitting"]
     assert run(["blockMesh"], case, foam_env).returncode == 0
     proc = run(["culAdvectionFoam"], case, foam_env)
     out = proc.stdout + proc.stderr

@@ -7,7 +7,7 @@ box: the discrete problems are the same, so every difference is the linear solve
 import numpy as np
 import pytest
 
-from ekijoka.cases import BoxCase, deck_header, run_solver, run
+from ekijoka.cases import BoxCase, deck_header, run_solver
 from ekijoka.readers import read_particles
 
 H = 1e-3                # cell size [m]

@@ -4,11 +4,12 @@ case from the published numbers in the code; without the folder of digitised cur
 returns None, each curve's comparison says so in one line and nothing raises. No solver."""
 import numpy as np
 import pytest
+from foamlib import FoamFile
 
 from ekijoka.bench.dambreak import REFERENCE, A, T_SCALE, DamBreakRun, reference
 from ekijoka.readers import candidate_dir, reference_dir, reference_note
 from ekijoka.bench.settling import (D_P, TENCATE_CASES, SettlingResult, read_csv, tencate_arrival, tencate_case,
-                               tencate_fluid, tencate_reference)
+                                    tencate_fluid, tencate_reference)
 from ekijoka.cli import main
 
 
@@ -43,7 +44,8 @@ def test_ten_cate_cases_need_no_folder(absent, tmp_path, capsys):
     assert e2["nu"] == 2.1969e-4 and e2["Re"] == pytest.approx(4.1, abs=0.01)
     assert [round(tencate_fluid(c)["Re"], 1) for c in TENCATE_CASES] == [1.5, 4.1, 11.6, 31.8]
     c = tencate_case(tmp_path / "E1", "E1", res=6, end_time=0.01)
-    assert "nu 0.00038454; rho 970.0;" in (c.root / "constant/transportProperties").read_text()
+    water = FoamFile(c.root / "constant/transportProperties")["water"]
+    assert (water["nu"], water["rho"]) == (0.00038454, 970.0)
     assert note_lines(capsys.readouterr().err) == []        # set-up reads no curve
 
 

@@ -215,21 +215,14 @@ def fields_finite(case_dir, grid: Grid, names=("alpha.water", "U", "p_rgh")) -> 
 
 # ---------------------------------------------------------------- overlaps
 
-def frames_from_csv(path) -> dict:
-    """postProcessing/particles.csv as frames of (id, x, y, z, radius), by write time."""
-    hist = read_particles(path)
-    return {t: np.c_[hist.at(t)["id"], hist.at(t)["x"], hist.at(t)["y"], hist.at(t)["z"],
-                     hist.at(t)["radius"]] for t in hist.times}
-
-
 def max_overlaps(frames, walls=(), periodic=None):
     """Largest particle-particle and particle-wall overlap over all frames, each as a
-    fraction of the (smaller) diameter. frames: {key: rows of (id, x, y, z, radius)};
-    walls: (axis, position) planes; periodic: {axis: length} for periodic directions
-    (nearest image). 2D runs give z = the mid-plane, so the distance is in-plane."""
+    fraction of the (smaller) diameter. frames: LIGGGHTS dump frames (ekijoka.readers.dump)
+    with x y z radius; walls: (axis, position) planes; periodic: {axis: length} for periodic
+    directions (nearest image). 2D runs give z = the mid-plane, so the distance is in-plane."""
     pair, wall = 0.0, 0.0
-    for rows in frames.values():
-        x, r = rows[:, 1:4], rows[:, 4]
+    for frame in frames:
+        x, r = frame.rows("x", "y", "z"), frame["radius"]
         for ax, pos in walls:
             wall = max(wall, float(np.max((r - np.abs(x[:, ax] - pos)) / (2 * r))))
         if len(r) < 2:

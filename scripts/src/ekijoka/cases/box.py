@@ -1,7 +1,6 @@
 """Small OpenFOAM + LIGGGHTS cases built in Python (tests, benchmarks): a closed box of
 water at rest (or air), a LIGGGHTS deck, constant/demProperties and
 constant/sceneProperties."""
-import os
 import shutil
 import subprocess
 from dataclasses import dataclass, field

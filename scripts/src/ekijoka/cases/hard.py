@@ -15,7 +15,7 @@ from foamlib import FoamFile
 from ..analysis.boundedness import Grid, energies, fields_finite, max_overlaps, read_log
 from .box import DECK_FOOTER, BoxCase, deck_header, run, run_solver
 from .foamfile import write_field
-from ..readers.dump import read_dump
+from ..readers.dump import iter_dump
 from ..readers.particles import read_particles
 
 RHO_W, RHO_A = 1000.0, 1.2
@@ -98,8 +98,7 @@ class HardCase:
                      radius_ratio=self.info.get("fluid_radius_ratio", 1.0))
         pair = wall = 0.0
         if self.dumped:
-            frames = {f.step: f.rows("id", "x", "y", "z", "radius")
-                      for f in read_dump(self.root / "DEM/frames.dump", columns=("id", "x", "y", "z", "radius"))}
+            frames = iter_dump(self.root / "DEM/frames.dump", columns=("x", "y", "z", "radius"))
             pair, wall = max_overlaps(frames, self.walls, self.periodic)
         v = e.water_volume
         return Measured(

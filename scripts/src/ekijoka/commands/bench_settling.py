@@ -14,7 +14,7 @@ import numpy as np
 
 from ..cases.clone import repo_root
 from ..bench.settling import (D_P, FLOAT, floating_case, immersion_history, run_tencate, tencate_arrival,
-                         tencate_fluid, tencate_reference)
+                              tencate_fluid, tencate_reference)
 from ..cases.box import run_solver
 
 

@@ -58,14 +58,17 @@ def iter_dump(path, columns=()):
     lines = path.read_text().splitlines()
     i = 0
     while i < len(lines):
-        if lines[i] != "ITEM: TIMESTEP" or i + HEADER_LINES > len(lines):
-            if i + HEADER_LINES > len(lines) and lines[i] == "ITEM: TIMESTEP":
-                return      # a header cut short: the run was killed while writing it
+        if lines[i] == "ITEM: TIMESTEP" and i + HEADER_LINES > len(lines):
+            return      # a header cut short: the run was killed while writing it
+        try:
+            if lines[i] != "ITEM: TIMESTEP" or not lines[i + 8].startswith("ITEM: ATOMS"):
+                raise ValueError
+            step, n = int(lines[i + 1]), int(lines[i + 3])
+            flags = lines[i + 4].split()[3:]
+            bounds = np.array([lines[i + 5 + k].split()[:2] for k in range(3)], dtype=float)
+        except (ValueError, IndexError):
             raise EkijokaError(f"{path}:{i + 1}: expected 'ITEM: TIMESTEP' and a whole header "
-                               "(is this a LIGGGHTS `dump custom` file?)")
-        step, n = int(lines[i + 1]), int(lines[i + 3])
-        flags = lines[i + 4].split()[3:]
-        bounds = np.array([lines[i + 5 + k].split()[:2] for k in range(3)], dtype=float)
+                               "(is this a LIGGGHTS `dump custom` file?)") from None
         names = lines[i + 8].split()[2:]
         for need in columns:
             if need not in names:
