@@ -1,5 +1,5 @@
 """Helpers for the CUL tests: periodic boxes run by culAdvectionFoam (the case writer is
-ekijoka._advection, shared with `ekijoka bench-advection`)."""
+ekijoka.cases.advection, shared with `ekijoka bench-advection`)."""
 import numpy as np
 
 from ekijoka.cases import AdvectionCase

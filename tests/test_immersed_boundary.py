@@ -215,7 +215,7 @@ def test_coarse_ten_cate_e2_reaches_the_published_terminal_speed(coarse_e2):
 
 def test_coarse_ten_cate_e2_follows_the_measured_curve(request):
     """Against the digitised settling velocity (the reference folder, see
-    ekijoka._reference); skipped without it."""
+    ekijoka.readers.reference); skipped without it."""
     ref = tencate_reference("E2", "velocity")
     if ref is None:
         pytest.skip(reference_note("tenCate2002_E2_*_velocity_vs_time.csv"))

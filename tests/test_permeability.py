@@ -24,7 +24,7 @@ def test_simple_cubic_permeability_against_zick_homsy(simple_cubic_cell, foam_en
     guards against (the forcing cells never set to their targets in pimpleIbDemFoam)
     gave K = 13.7. The momentum balance: the IB's reported load equals the driving
     gradient times the cell's volume to 1 % at steady state (measured 0.991; the rest is
-    the time step's share of slip, see _permeability.STAGES)."""
+    the time step's share of slip, see ekijoka.bench.permeability.STAGES)."""
     cell, root = simple_cubic_cell
     r = pm.run_case(cell, root, foam_env)
     reference = pm.ZICK_HOMSY_SC[0.125]

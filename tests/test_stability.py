@@ -1,6 +1,6 @@
 """The stability suite (issue 6, item 1): the hard moments where coupled solvers blow up,
 coarse (2D, d/h = 4, real water and air), each checked for boundedness in numbers.
-The cases are ekijoka._hardcases (also run by `ekijoka hard-cases OUTDIR`).
+The cases are ekijoka.cases.hard (also run by `ekijoka hard-cases OUTDIR`).
 
 Bounds shared by every case, and why:
 - no NaN: the solver runs to its end (OpenFOAM traps floating-point exceptions) and

@@ -31,14 +31,14 @@ def _method(name, **kw):
 
 
 METHODS = {name: _method(name) for name in ("MULES", "isoAdvector", "CUL", "CULtangent")}
-# the seed's method as a whole (ekijoka._methods): CULtangent and the explicit CUL velocity step
+# the seed's method as a whole (ekijoka.cases.methods): CULtangent and the explicit CUL velocity step
 METHODS["seed"] = dict(METHODS["CULtangent"], fvSolution=PRESETS["seed"]["system/fvSolution"],
                        fvSchemes=PRESETS["seed"]["system/fvSchemes"])
 
 
 def reference():
     """(T, Z) of the experiment (n^2 = 2, a = 2.25 in) from the reference folder
-    (ekijoka._reference: $EKIJOKA_REFERENCE or ../shared/reference), or None with a
+    (ekijoka.readers.reference: $EKIJOKA_REFERENCE or ../shared/reference), or None with a
     one-line note when it is missing."""
     path = reference_file(REFERENCE)
     if path is None:

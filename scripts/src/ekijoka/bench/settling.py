@@ -3,7 +3,7 @@ sphere, built as BoxCase runs of interIbDemFoam, with their error measures.
 
 The cases' fluids are the paper's published numbers (TENCATE_CASES), so set-up needs no
 data folder. The digitised curves (velocity and gap against time) are read from the
-reference folder (ekijoka._reference: $EKIJOKA_REFERENCE or ../shared/reference, files
+reference folder (ekijoka.readers.reference: $EKIJOKA_REFERENCE or ../shared/reference, files
 tenCate2002_*.csv, see the README there); without it the curve comparisons are nan and
 one note says so."""
 import csv

@@ -31,7 +31,7 @@ def run(args):
         if m not in METHODS:
             raise EkijokaError(f"--methods: {m}: unknown; fix: use {','.join(METHODS)}")
     rows = vof.run_benchmark(args.outdir, meshes=meshes, methods=tuple(methods), benchmarks=names,
-                                   keep_cases=args.keep_cases)
+                             keep_cases=args.keep_cases)
     print()
     print(vof.markdown_table(rows))
     print(f"ekijoka: wrote {args.outdir}/results.csv, results.md, shapes.png, error_vs_walltime.png")

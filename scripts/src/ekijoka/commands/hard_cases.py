@@ -1,5 +1,5 @@
 """ekijoka hard-cases OUTDIR: run the stability suite's hard cases (the builders the
-tests use, ekijoka._hardcases) and write what was measured on each to
+tests use, ekijoka.cases.hard) and write what was measured on each to
 OUTDIR/hard_cases.md and OUTDIR/hard_cases.csv."""
 import csv
 from dataclasses import asdict

@@ -1,4 +1,4 @@
-"""ekijoka method NAME CASE_DIR: set a case's numerical method to a preset (ekijoka._methods:
+"""ekijoka method NAME CASE_DIR: set a case's numerical method to a preset (ekijoka.cases.methods:
 default, or seed: CULtangent interface, explicit bounded CUL momentum)."""
 from ..cases.methods import PRESETS, apply_preset, preset_entries
 

@@ -1,6 +1,6 @@
 """ekijoka surge-front CASE_DIR: the surge front of a damBreakWaterAir run against Martin &
 Moyce (1952) → CASE_DIR/plots/surge_front.png, and the front error on stdout. Without the
-reference curve (ekijoka._reference) the plot has the run's front only and the error is
+reference curve (ekijoka.readers.reference) the plot has the run's front only and the error is
 skipped, with one note."""
 from pathlib import Path
 

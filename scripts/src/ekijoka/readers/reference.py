@@ -4,7 +4,7 @@ experiments (ten Cate's settling sphere, Martin & Moyce's surge front, ...).
 The folder is $EKIJOKA_REFERENCE if that is set (and not empty), else ../shared/reference
 beside the checkout. The curves stay there: they are never copied into the project.
 Published numbers that set a case up (e.g. ten Cate's table of fluids) are in the code
-(_settling.TENCATE_CASES), so a fresh clone with nothing beside it sets up and runs every
+(ekijoka.bench.settling.TENCATE_CASES), so a fresh clone with nothing beside it sets up and runs every
 case; only the comparisons against a curve need the folder.
 
 Without it, reference_dir() and reference_file() return None, and the first lookup of each
