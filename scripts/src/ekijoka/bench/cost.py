@@ -329,7 +329,8 @@ runTimeModifiable no;
 
 
 def _default_band(text):
-    """demProperties without its forcingBand entry (and the comment lines just above it)."""
+    """demProperties without its forcingBand entry and the comment lines just above it (by
+    text: foamlib would delete the entry and leave its comment behind)."""
     lines = text.splitlines()
     out = []
     for line in lines:

@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from foamlib import FoamFile
 
 from ..cases.box import run
 from ..cases.clone import clone_case
@@ -72,10 +73,10 @@ class DamBreakRun:
                                f"{', '.join(METHODS)}")
         root = clone_case("damBreakWaterAir", dest)
         self = cls(root, n, method)
-        # the mesh by text: foamDictionary would expand $nx in blocks before setting it
-        mesh = root / "system/blockMeshDict"
-        text = re.sub(r"^nx\s+\d+;", f"nx      {15 * n};", mesh.read_text(), flags=re.M)
-        mesh.write_text(re.sub(r"^ny\s+\d+;", f"ny      {3 * n};", text, flags=re.M))
+        # the mesh with foamlib, which sets nx and ny where they are (foamDictionary
+        # would expand $nx in blocks before setting it)
+        with FoamFile(root / "system/blockMeshDict") as mesh:
+            mesh["nx"], mesh["ny"] = 15 * n, 3 * n
         sets = {("system/controlDict", "endTime"): repr(end_time),
                 ("system/controlDict", "maxCo"): repr(max_co),
                 ("system/controlDict", "maxAlphaCo"): repr(max_co),
