@@ -9,8 +9,8 @@ differ at first order in a."""
 import numpy as np
 import pytest
 
-from ekijoka._boxcase import BoxCase, deck_header, error_lines, run_solver
-from ekijoka._particles import read_particles
+from ekijoka.cases import BoxCase, deck_header, error_lines, run_solver
+from ekijoka.readers import read_particles
 
 A = 3.0                 # m/s^2 along +x: the container speeds up to the right
 G = 9.81
