@@ -20,7 +20,7 @@ from .foamfile import foam_file, write_field
 
 AXES = "xyz"
 # blockMesh hex (0 1 2 3 4 5 6 7): the two faces normal to x, y and z
-FACES = {"x": ("(0 4 7 3)", "(1 2 6 5)"), "y": ("(0 1 5 4)", "(3 7 6 2)"), "z": ("(0 3 2 1)", "(4 5 6 7)")}
+FACES = {"x": ([0, 4, 7, 3], [1, 2, 6, 5]), "y": ([0, 1, 5, 4], [3, 7, 6, 2]), "z": ([0, 3, 2, 1], [4, 5, 6, 7])}
 
 
 @dataclass
@@ -78,41 +78,31 @@ class AdvectionCase:
         for d, axis in enumerate(AXES):
             lo, hi = FACES[axis]
             if d < self.dims:
-                patches.append(f"{axis}0 {{ type cyclic; neighbourPatch {axis}1; faces ({lo}); }}")
-                patches.append(f"{axis}1 {{ type cyclic; neighbourPatch {axis}0; faces ({hi}); }}")
+                patches.append((f"{axis}0", {"type": "cyclic", "neighbourPatch": f"{axis}1", "faces": [lo]}))
+                patches.append((f"{axis}1", {"type": "cyclic", "neighbourPatch": f"{axis}0", "faces": [hi]}))
                 types[f"{axis}0"] = types[f"{axis}1"] = "cyclic"
             else:
-                patches.append(f"{axis}Empty {{ type empty; faces ({lo} {hi}); }}")
+                patches.append((f"{axis}Empty", {"type": "empty", "faces": [lo, hi]}))
                 types[f"{axis}Empty"] = "empty"
-        vtext = " ".join("(%r %r %r)" % tuple(map(float, v)) for v in verts)
-        foam_file(r / "system/blockMeshDict", f"""scale 1;
-vertices ({vtext});
-blocks (hex (0 1 2 3 4 5 6 7) ({n[0]} {n[1]} {n[2]}) simpleGrading (1 1 1));
-boundary (
-{chr(10).join(patches)}
-);
-""")
-        end = self.steps * self.delta_t
-        foam_file(r / "system/controlDict", f"""application culAdvectionFoam;
-libs ("libculSchemes.so");
-startFrom startTime; startTime 0; stopAt endTime; endTime {end!r};
-deltaT {self.delta_t!r}; writeControl timeStep; writeInterval {self.steps};
-purgeWrite 0; writeFormat ascii; writePrecision {self.write_precision}; writeCompression off;
-timeFormat general; timePrecision 12; runTimeModifiable no;
-""")
-        foam_file(r / "system/fvSchemes", f"""ddtSchemes {{ default Euler; }}
-gradSchemes {{ default Gauss linear; }}
-divSchemes {{ default none; div(phi,T) {self.scheme}; }}
-laplacianSchemes {{ default Gauss linear corrected; }}
-interpolationSchemes {{ default linear; }}
-snGradSchemes {{ default corrected; }}
-""")
-        foam_file(r / "system/fvSolution", f"""solvers {{ }}
-advection {{ directionalSplitting {'yes' if self.splitting else 'no'}; timeIntegration {self.integration}; }}
-""")
+        foam_file(r / "system/blockMeshDict", {
+            "scale": 1, "vertices": [[float(c) for c in v] for v in verts],
+            "blocks": ["hex", list(range(8)), list(n), "simpleGrading", [1, 1, 1]], "boundary": patches})
+        foam_file(r / "system/controlDict", {
+            "application": "culAdvectionFoam", "libs": ['"libculSchemes.so"'],
+            "startFrom": "startTime", "startTime": 0, "stopAt": "endTime", "endTime": self.steps * self.delta_t,
+            "deltaT": self.delta_t, "writeControl": "timeStep", "writeInterval": self.steps, "purgeWrite": 0,
+            "writeFormat": "ascii", "writePrecision": self.write_precision, "writeCompression": False,
+            "timeFormat": "general", "timePrecision": 12, "runTimeModifiable": False})
+        foam_file(r / "system/fvSchemes", {
+            "ddtSchemes": {"default": "Euler"}, "gradSchemes": {"default": ("Gauss", "linear")},
+            "divSchemes": {"default": "none", "div(phi,T)": tuple(self.scheme.split())},
+            "laplacianSchemes": {"default": ("Gauss", "linear", "corrected")},
+            "interpolationSchemes": {"default": "linear"}, "snGradSchemes": {"default": "corrected"}})
+        foam_file(r / "system/fvSolution", {
+            "solvers": {}, "advection": {"directionalSplitting": self.splitting, "timeIntegration": self.integration}})
         px, py, pz = self.decomposition
         foam_file(r / "system/decomposeParDict",
-                   f"numberOfSubdomains {px * py * pz};\nmethod simple;\ncoeffs {{ n ({px} {py} {pz}); }}\n")
+                  {"numberOfSubdomains": px * py * pz, "method": "simple", "coeffs": {"n": [px, py, pz]}})
         bf = {p: {"type": t} for p, t in types.items()}
         write_field(r / "0/T", "volScalarField", [0, 0, 0, 0, 0, 0, 0], T0, bf)
         write_field(r / "0/U", "volVectorField", [0, 1, -1, 0, 0, 0, 0], self.velocity, bf)

@@ -9,6 +9,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from foamlib import FoamFile
 
 from .._errors import EkijokaError
 from ..readers.foam import read_internal_field, time_dirs
@@ -102,43 +103,38 @@ class VofCase:
             shutil.rmtree(r)
         h = 1.0 / self.n
         z = h * self.layers
-        front = "empty" if self.layers == 1 else "patch"
-        foam_file(r / "system/blockMeshDict", f"""scale 1;
-vertices ((0 0 0) (1 0 0) (1 1 0) (0 1 0) (0 0 {z!r}) (1 0 {z!r}) (1 1 {z!r}) (0 1 {z!r}));
-blocks (hex (0 1 2 3 4 5 6 7) ({self.n} {self.n} {self.layers}) simpleGrading (1 1 1));
-boundary (
-walls {{ type patch; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2)); }}
-frontAndBack {{ type {front}; faces ((0 3 2 1) (4 5 6 7)); }}
-);
-""")
-        end = self.steps * self.delta_t
+        foam_file(r / "system/blockMeshDict", {
+            "scale": 1,
+            "vertices": [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0, 0, z], [1, 0, z], [1, 1, z], [0, 1, z]],
+            "blocks": ["hex", list(range(8)), [self.n, self.n, self.layers], "simpleGrading", [1, 1, 1]],
+            "boundary": [
+                ("walls", {"type": "patch", "faces": [[0, 4, 7, 3], [1, 2, 6, 5], [0, 1, 5, 4], [3, 7, 6, 2]]}),
+                ("frontAndBack", {"type": "empty" if self.layers == 1 else "patch",
+                                  "faces": [[0, 3, 2, 1], [4, 5, 6, 7]]})]})
         # Write at the requested times and at the end, each as a whole number of steps
         write_every = self.steps
         for t in self.write_times:
             k = round(t / self.delta_t)
             write_every = int(np.gcd(write_every, k)) if k else write_every
-        foam_file(r / "system/controlDict", f"""application vofAdvectionFoam;
-startFrom startTime; startTime 0; stopAt endTime; endTime {end!r};
-deltaT {self.delta_t!r}; writeControl timeStep; writeInterval {write_every};
-purgeWrite 0; writeFormat ascii; writePrecision 17; writeCompression off;
-timeFormat general; timePrecision 12; runTimeModifiable no;
-""")
-        foam_file(r / "system/fvSchemes", """ddtSchemes { default Euler; }
-gradSchemes { default Gauss linear; }
-divSchemes { default none; div(phi,alpha) Gauss vanLeer; div(phirb,alpha) Gauss linear; }
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
-""")
-        foam_file(r / "system/fvSolution", f"""solvers
-{{
-    "alpha.water.*" {{ method {self.method}; nAlphaSubCycles 1; {ALPHA_KEYS} {self.extra_keys} }}
-}}
-prescribedVelocity {{ {self.velocity} }}
-""")
+        foam_file(r / "system/controlDict", {
+            "application": "vofAdvectionFoam", "startFrom": "startTime", "startTime": 0, "stopAt": "endTime",
+            "endTime": self.steps * self.delta_t, "deltaT": self.delta_t, "writeControl": "timeStep",
+            "writeInterval": write_every, "purgeWrite": 0, "writeFormat": "ascii", "writePrecision": 17,
+            "writeCompression": False, "timeFormat": "general", "timePrecision": 12, "runTimeModifiable": False})
+        foam_file(r / "system/fvSchemes", {
+            "ddtSchemes": {"default": "Euler"}, "gradSchemes": {"default": ("Gauss", "linear")},
+            "divSchemes": {"default": "none", "div(phi,alpha)": ("Gauss", "vanLeer"),
+                           "div(phirb,alpha)": ("Gauss", "linear")},
+            "laplacianSchemes": {"default": ("Gauss", "linear", "corrected")},
+            "interpolationSchemes": {"default": "linear"}, "snGradSchemes": {"default": "corrected"}})
+        # the method's entries and the velocity are OpenFOAM text (the benchmarks' and
+        # the tests' way to give them): foamlib parses them
+        alpha = {"method": self.method, "nAlphaSubCycles": 1, **FoamFile.loads(f"{ALPHA_KEYS} {self.extra_keys}")}
+        foam_file(r / "system/fvSolution", {"solvers": {'"alpha.water.*"': alpha},
+                                            "prescribedVelocity": dict(FoamFile.loads(self.velocity))})
         px, py, pz = self.decomposition
         foam_file(r / "system/decomposeParDict",
-                   f"numberOfSubdomains {px * py * pz};\nmethod simple;\ncoeffs {{ n ({px} {py} {pz}); }}\n")
+                  {"numberOfSubdomains": px * py * pz, "method": "simple", "coeffs": {"n": [px, py, pz]}})
         write_field(r / "0/alpha.water", "volScalarField", [0, 0, 0, 0, 0, 0, 0], np.tile(alpha0, self.layers),
                     {"walls": {"type": "zeroGradient"},
                      "frontAndBack": {"type": "empty" if self.layers == 1 else "zeroGradient"}})
