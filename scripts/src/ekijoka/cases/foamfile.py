@@ -12,7 +12,13 @@ which foamlib parses and writes back (so a caller may keep the OpenFOAM syntax i
 written in). Either way the file gets its FoamFile header (class, object) from here.
 Macro entries (`$p_rgh;` in a sub-dictionary) go through as keys with the value None.
 Directives foamlib does not model (#include, #calc, code streams) are not used by the
-package; a dictionary needing them would have to be written as plain text."""
+package; a dictionary needing them would have to be written as plain text.
+
+Two things foamlib does its own way: switches come out as yes/no (on, off, true, false
+in; OpenFOAM's Switch reads them all), and `uniform x` stays a field only under the
+keywords foamlib knows as fields (value, internalField, inletValue, ...): elsewhere, as
+totalPressure's p0, text loses the `uniform`, so give that entry in a dict as
+("uniform", x)."""
 import warnings
 from pathlib import Path
 
