@@ -9,12 +9,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from foamlib import FoamFile
 
-from ._boxcase import run
-from ._cases import clone_case
-from ._errors import EkijokaError
-from ._methods import PRESETS
-from ._reference import reference_file
+from ..cases.box import run
+from ..cases.clone import clone_case
+from .._errors import EkijokaError
+from ..cases.methods import PRESETS
+from ..readers.reference import reference_file
 
 A = 0.05715  # [m] column width a = 2.25 in (the case's blockMesh scale)
 G = 9.81
@@ -31,14 +32,14 @@ def _method(name, **kw):
 
 
 METHODS = {name: _method(name) for name in ("MULES", "isoAdvector", "CUL", "CULtangent")}
-# the seed's method as a whole (ekijoka._methods): CULtangent and the explicit CUL velocity step
+# the seed's method as a whole (ekijoka.cases.methods): CULtangent and the explicit CUL velocity step
 METHODS["seed"] = dict(METHODS["CULtangent"], fvSolution=PRESETS["seed"]["system/fvSolution"],
                        fvSchemes=PRESETS["seed"]["system/fvSchemes"])
 
 
 def reference():
     """(T, Z) of the experiment (n^2 = 2, a = 2.25 in) from the reference folder
-    (ekijoka._reference: $EKIJOKA_REFERENCE or ../shared/reference), or None with a
+    (ekijoka.readers.reference: $EKIJOKA_REFERENCE or ../shared/reference), or None with a
     one-line note when it is missing."""
     path = reference_file(REFERENCE)
     if path is None:
@@ -72,10 +73,10 @@ class DamBreakRun:
                                f"{', '.join(METHODS)}")
         root = clone_case("damBreakWaterAir", dest)
         self = cls(root, n, method)
-        # the mesh by text: foamDictionary would expand $nx in blocks before setting it
-        mesh = root / "system/blockMeshDict"
-        text = re.sub(r"^nx\s+\d+;", f"nx      {15 * n};", mesh.read_text(), flags=re.M)
-        mesh.write_text(re.sub(r"^ny\s+\d+;", f"ny      {3 * n};", text, flags=re.M))
+        # the mesh with foamlib, which sets nx and ny where they are (foamDictionary
+        # would expand $nx in blocks before setting it)
+        with FoamFile(root / "system/blockMeshDict") as mesh:
+            mesh["nx"], mesh["ny"] = 15 * n, 3 * n
         sets = {("system/controlDict", "endTime"): repr(end_time),
                 ("system/controlDict", "maxCo"): repr(max_co),
                 ("system/controlDict", "maxAlphaCo"): repr(max_co),

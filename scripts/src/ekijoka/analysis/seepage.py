@@ -27,9 +27,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ._dump import closest_approach, read_dump
-from ._errors import EkijokaError
-from ._particles import read_particles
+from ..readers.dump import closest_approach, read_dump
+from .._errors import EkijokaError
+from ..readers.particles import read_particles
 
 G = 9.81
 COLUMNS = ("time", "U_superficial", "dp", "dp_over_weight", "bed_height", "porosity")
@@ -103,7 +103,7 @@ def read_column(case: Path) -> Column:
     up = int(np.argmax(np.abs(gravity)))
     g_sign = float(np.sign(gravity[up]))
     boundary = (case / "constant/polyMesh/boundary")
-    two_d = boundary.is_file() and re.search(r"type\s+empty;", boundary.read_text()) is not None
+    two_d = boundary.is_file() and any(p.get("type") == "empty" for _, p in FoamFile(boundary)[None])
     area = header_value(read_function_object(case, "inletFlux")[2], "Area")
     thickness = 0.0
     if two_d:
