@@ -9,8 +9,9 @@ import subprocess
 import numpy as np
 import pytest
 
-from ekijoka import _liquefaction
-from ekijoka._cases import clone_case
+from ekijoka.analysis import liquefaction as _liquefaction
+from ekijoka.cases.liquefaction import Shaking
+from ekijoka.cases import clone_case
 
 
 WIDTH, HEIGHT, GRAINS, LEVEL = 0.04, 0.032, 240, 0.0265
@@ -102,7 +103,7 @@ def test_shaking_table_follows_the_ramped_sine(tmp_path, foam_env):
     text = (case / "constant/acceleration.dat").read_text()
     rows = re.findall(r"^\(([-0-9.e+]+) \(\(([-0-9.e+]+) ([-0-9.e+]+) ([-0-9.e+]+)\)", text, flags=re.M)
     t, ax, ay = (np.array([float(r[k]) for r in rows]) for k in (0, 1, 2))
-    s = _liquefaction.Shaking.read(case)
+    s = Shaking.read(case)
     assert (s.amplitude, s.frequency, s.cycles, s.start) == (1.5, 10.0, 10.0, 0.2)
     assert np.abs(ax - s.amplitude * s.envelope(t) * np.sin(2 * np.pi * s.frequency * (t - s.start))).max() < 1e-8
     assert np.abs(ay).max() == 0 and np.abs(ax[(t < s.start) | (t > s.end)]).max() == 0

@@ -1,6 +1,6 @@
 """ekijoka grains FILE: a LIGGGHTS include of grains on a loose 2D lattice to rain from
 (create_atoms + set, tags 1..N): N grains across WIDTH, diameters uniform in a range."""
-from .. import _liquefaction
+from ..cases import liquefaction as _liquefaction
 
 
 def add_parser(sub):

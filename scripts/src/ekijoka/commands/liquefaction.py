@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import _liquefaction
+from ..analysis import liquefaction as _liquefaction
 from .._errors import EkijokaError
 
 
@@ -124,7 +124,7 @@ def plot_frames(records, out, panels=4):
     import matplotlib.pyplot as plt
     from matplotlib.collections import EllipseCollection
 
-    from .._dump import read_dump
+    from ..readers.dump import read_dump
 
     fig, axes = plt.subplots(panels, len(records), figsize=(7 * len(records), 2.0 * panels + 0.6),
                              squeeze=False)

@@ -1,6 +1,6 @@
 """ekijoka shaking-table CASE: constant/acceleration.dat (the table of system/fvOptions'
 tabulatedAccelerationSource) from constant/shakingProperties, up to endTime."""
-from .. import _liquefaction
+from ..cases import liquefaction as _liquefaction
 
 
 def add_parser(sub):
