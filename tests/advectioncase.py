@@ -1,8 +1,8 @@
 """Helpers for the CUL tests: periodic boxes run by culAdvectionFoam (the case writer is
-ekijoka._advection, shared with `ekijoka bench-advection`)."""
+ekijoka.cases.advection, shared with `ekijoka bench-advection`)."""
 import numpy as np
 
-from ekijoka._advection import AdvectionCase
+from ekijoka.cases import AdvectionCase
 
 DT = 0.01  # every case uses this step; velocities are set from the wanted Courant number
 

@@ -6,10 +6,9 @@ import numpy as np
 import pytest
 
 import ekijoka
-from ekijoka._foam import read_internal_field, time_dirs
-from ekijoka._reference import reference_note
-from ekijoka._settling import floating_case, immersion_history, run_tencate, tencate_reference
-from foamcase import BoxCase, deck_header, run_solver
+from ekijoka.readers import read_internal_field, reference_note, time_dirs
+from ekijoka.bench.settling import floating_case, immersion_history, run_tencate, tencate_reference
+from ekijoka.cases import BoxCase, deck_header, run_solver
 
 RHO_W = 1000.0
 
@@ -216,7 +215,7 @@ def test_coarse_ten_cate_e2_reaches_the_published_terminal_speed(coarse_e2):
 
 def test_coarse_ten_cate_e2_follows_the_measured_curve(request):
     """Against the digitised settling velocity (the reference folder, see
-    ekijoka._reference); skipped without it."""
+    ekijoka.readers.reference); skipped without it."""
     ref = tencate_reference("E2", "velocity")
     if ref is None:
         pytest.skip(reference_note("tenCate2002_E2_*_velocity_vs_time.csv"))

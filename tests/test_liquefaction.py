@@ -9,15 +9,17 @@ import subprocess
 import numpy as np
 import pytest
 
-from ekijoka import _liquefaction
-from ekijoka._cases import clone_case
+from ekijoka.analysis import liquefaction as _liquefaction
+from ekijoka.cases.liquefaction import Shaking
+from ekijoka.cases import clone_case
 
 
 WIDTH, HEIGHT, GRAINS, LEVEL = 0.04, 0.032, 240, 0.0265
 PIEZOMETERS = (0.004, 0.008, 0.012, 0.016)     # on the deck's 4 mm stress layers
 
 
-def small_bed(root, env, *, bed="loose", end_time=0.06, shaking=None, nprocs=1):
+def small_bed(root, env, *, bed="loose", end_time=0.06, shaking=None, nu=None, kn=None, delta_t=None,
+              nprocs=1):
     """The scene's bed folder, narrowed: blockMesh, setFields and topoSet dictionaries
     rewritten for WIDTH x HEIGHT, bedProperties' grains and box; then Allrun.bed."""
     case = clone_case("liquefaction", root / "scene")
@@ -42,7 +44,10 @@ def small_bed(root, env, *, bed="loose", end_time=0.06, shaking=None, nprocs=1):
     tsd.write_text(re.sub(r"actions\s*\(.*\);", "actions\n(\n" + zones + "\n);", tsd.read_text(), flags=re.S))
     cd = run / "system/controlDict"
     text = cd.read_text()
-    cd.write_text(re.sub(r"^endTime .*$", f"endTime {end_time};", text, flags=re.M))
+    text = re.sub(r"^endTime .*$", f"endTime {end_time};", text, flags=re.M)
+    if delta_t is not None:
+        text = re.sub(r"^(deltaT|maxDeltaT)\s+.*$", rf"\g<1> {delta_t};", text, flags=re.M)
+    cd.write_text(text)
     bp = run / "constant/bedProperties"
     text = bp.read_text()
     for key, value in (("grains", GRAINS), ("width", WIDTH), ("height", HEIGHT)):
@@ -53,6 +58,13 @@ def small_bed(root, env, *, bed="loose", end_time=0.06, shaking=None, nprocs=1):
     for key, value in (shaking or {"start": 10.0}).items():
         text = re.sub(rf"^{key}\s+[^;]*;", f"{key} {value};", text, flags=re.M)
     sp.write_text(text)
+    if kn is not None:
+        contacts = run / "DEM/contacts.in"
+        contacts.write_text(re.sub(r"(property/global kn peratomtypepair 1 )\S+", rf"\g<1>{kn}",
+                                   contacts.read_text()))
+    if nu is not None:
+        tp = run / "constant/transportProperties"
+        tp.write_text(re.sub(r"(water\s*\{[^}]*nu\s+)[^;]*;", rf"\g<1>{nu};", tp.read_text()))
     friction = {"loose": "0.8", "dense": "0.0"}[bed]
     proc = subprocess.run(["sh", str(case / "Allrun.bed"), friction, "-np", str(nprocs)], cwd=run, env=env,
                           capture_output=True, text=True, timeout=1800)
@@ -79,3 +91,28 @@ def test_saturated_bed_at_rest_stays_hydrostatic(tmp_path, foam_env):
     assert np.abs(rec.stress_ratio[later] - 1).max() < 0.15
     # the bed did not creep: its surface moved less than 1 % of a grain
     assert abs(rec.surface[-1] - rec.surface[0]) < 2e-5
+
+
+def test_shaking_table_follows_the_ramped_sine(tmp_path, foam_env):
+    """ekijoka shaking-table: the table is a(t) = A env(t) sin(2 pi f (t - start)) at its
+    rows, zero before and after the shaking, with the amplitude reached after the ramp;
+    a missing key is refused in one line naming the file, the key and the fix."""
+    case = clone_case("liquefaction", tmp_path / "case")
+    proc = subprocess.run(["ekijoka", "shaking-table", str(case)], env=foam_env, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    text = (case / "constant/acceleration.dat").read_text()
+    rows = re.findall(r"^\(([-0-9.e+]+) \(\(([-0-9.e+]+) ([-0-9.e+]+) ([-0-9.e+]+)\)", text, flags=re.M)
+    t, ax, ay = (np.array([float(r[k]) for r in rows]) for k in (0, 1, 2))
+    s = Shaking.read(case)
+    assert (s.amplitude, s.frequency, s.cycles, s.start) == (1.5, 10.0, 10.0, 0.2)
+    assert np.abs(ax - s.amplitude * s.envelope(t) * np.sin(2 * np.pi * s.frequency * (t - s.start))).max() < 1e-8
+    assert np.abs(ay).max() == 0 and np.abs(ax[(t < s.start) | (t > s.end)]).max() == 0
+    full = (t > s.start + s.ramp_cycles / s.frequency) & (t < s.end - s.ramp_cycles / s.frequency)
+    assert ax[full].max() == pytest.approx(s.amplitude, rel=1e-3)
+    assert t[0] == 0 and t[-1] >= 2.0          # the whole run (endTime 2)
+    sp = case / "constant/shakingProperties"
+    sp.write_text(re.sub(r"^frequency .*$", "", sp.read_text(), flags=re.M))
+    proc = subprocess.run(["ekijoka", "shaking-table", str(case)], env=foam_env, capture_output=True, text=True)
+    lines = [l for l in proc.stderr.splitlines() if l.startswith("ekijoka: error:")]
+    assert proc.returncode == 1 and len(lines) == 1
+    assert "shakingProperties: frequency: missing required key; fix:" in lines[0]

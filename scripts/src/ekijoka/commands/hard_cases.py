@@ -1,11 +1,11 @@
 """ekijoka hard-cases OUTDIR: run the stability suite's hard cases (the builders the
-tests use, ekijoka._hardcases) and write what was measured on each to
+tests use, ekijoka.cases.hard) and write what was measured on each to
 OUTDIR/hard_cases.md and OUTDIR/hard_cases.csv."""
 import csv
 from dataclasses import asdict
 from pathlib import Path
 
-from .._hardcases import CASES, case_notes
+from ..cases.hard import CASES, case_notes
 from .bench_settling import foam_env
 
 

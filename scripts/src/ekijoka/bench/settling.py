@@ -3,7 +3,7 @@ sphere, built as BoxCase runs of interIbDemFoam, with their error measures.
 
 The cases' fluids are the paper's published numbers (TENCATE_CASES), so set-up needs no
 data folder. The digitised curves (velocity and gap against time) are read from the
-reference folder (ekijoka._reference: $EKIJOKA_REFERENCE or ../shared/reference, files
+reference folder (ekijoka.readers.reference: $EKIJOKA_REFERENCE or ../shared/reference, files
 tenCate2002_*.csv, see the README there); without it the curve comparisons are nan and
 one note says so."""
 import csv
@@ -13,11 +13,11 @@ from pathlib import Path
 
 import numpy as np
 
-from ._boxcase import DECK_FOOTER, BoxCase, deck_header, run_solver
-from ._errors import EkijokaError
-from ._foam import read_internal_field, time_dirs
-from ._particles import read_particles
-from ._reference import reference_file
+from ..cases.box import DECK_FOOTER, BoxCase, deck_header, run_solver
+from .._errors import EkijokaError
+from ..readers.foam import read_internal_field, time_dirs
+from ..readers.particles import read_particles
+from ..readers.reference import reference_file
 
 D_P, RHO_P = 0.015, 1120.0            # nylon sphere
 BOX = (0.1, 0.1, 0.16)                # m
@@ -37,7 +37,7 @@ TENCATE_CASES = {   # case: (rho_f, mu_f, u_inf)
 }
 
 
-def _read_csv(path):
+def read_csv(path):
     rows = [r for r in csv.reader(l for l in path.open() if not l.startswith("#"))]
     return rows[0], rows[1:]
 
@@ -60,7 +60,7 @@ def tencate_reference(case: str, what: str):
     path = reference_file(f"tenCate2002_{case}_*_{what}_vs_time.csv")
     if path is None:
         return None
-    _, rows = _read_csv(path)
+    _, rows = read_csv(path)
     data = np.array(rows, dtype=float)
     return data[np.argsort(data[:, 0])]
 
