@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import ekijoka
-from foamcase import BoxCase, deck_header, run_solver
+from ekijoka.cases import BoxCase, deck_header, run_solver
 
 T = 0.005          # 2D: the mesh's thickness [m]
 D = 0.02           # particle diameter [m]: d/h = 4 on 5 mm cells
@@ -153,7 +153,7 @@ def test_local_bytes_follow_the_particles_near_the_cut_not_n(tmp_path, foam_env)
 
 
 def test_bench_ranks_reads_the_per_rank_traffic_line():
-    from ekijoka._ranks import rank_traffic
+    from ekijoka.bench.ranks import rank_traffic
     log = ("ekijoka: exchange traffic per coupling step [bytes]: sent 1748 received 1748 (largest rank)\n"
            "ekijoka: exchange traffic per rank per coupling step [bytes]: rank 0 sent 1388 received 1748; "
            "rank 1 sent 1748 received 1388\n")

@@ -20,9 +20,9 @@ import csv
 import time
 from pathlib import Path
 
-from .._cost import WARMUP
+from ..bench.cost import WARMUP
 from .._errors import EkijokaError
-from .._ranks import markdown, run_ranks
+from ..bench.ranks import markdown, run_ranks
 from .bench_settling import foam_env
 
 

@@ -2,7 +2,7 @@
 per coupling step with each exchange on 1, 2 and 4 ranks, and the coupled 2-rank
 speed-up against stock interFoam's on the same case and run length.
 
-The case is bench-cost's (`_cost.cost_case`: particleBlock scaled to N particles, a fixed
+The case is bench-cost's (`bench/cost.py`'s `cost_case`: particleBlock scaled to N particles, a fixed
 step, no output during the run) with `exchange <name>;` in constant/demProperties and
 OpenFOAM's simple decomposition (n np 1 1). Runs for timing are made one after the other
 in rounds (stock interFoam 1 rank, each exchange 1 rank, stock 2 ranks, each exchange 2
@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._cost import WARMUP, cost_case, mesh_case, parse_log, run_case, saved_run, stock_case, wall_per_step
+from .cost import WARMUP, cost_case, mesh_case, parse_log, run_case, saved_run, stock_case, wall_per_step
 
 _RANK_LINE = "exchange traffic per rank per coupling step [bytes]:"
 
