@@ -1,5 +1,6 @@
 """Permeability of a periodic array of fixed spheres (`ekijoka bench-permeability`): one
 coarse simple-cubic point against Zick & Homsy (1982)."""
+import numpy as np
 import pytest
 
 from ekijoka import _permeability as pm
@@ -33,4 +34,48 @@ def test_simple_cubic_permeability_against_zick_homsy(simple_cubic_cell, foam_en
     assert r.steady, "the flow did not reach its steady state"
     assert abs(r.superficial / pm.U_BAR - 1) < 1e-3, "the superficial velocity is the one prescribed"
     assert abs(r.K / reference - 1) < 0.06
+    assert abs(r.ib_force_ratio - 1) < 0.015
+
+
+@pytest.fixture(scope="module")
+def random_bed(tmp_path_factory, foam_env):
+    """A random bed of 100 spheres at solid fraction 0.4, poured by LIGGGHTS into a
+    periodic cube of 5.08 d (a few seconds), its cell at d/h 4 (20^3 cells)."""
+    cell = pm.unit_cell("random", 0.4, 4)
+    return pm.pour_random_bed(cell, tmp_path_factory.mktemp("pour") / "pour", foam_env)
+
+
+def test_random_bed_pour_is_a_periodic_packing_without_overlaps(random_bed):
+    """The pour: 100 centres in the box, the asked solid fraction, no two spheres closer
+    than d (the pour grows them to 1.01 d: measured closest 1.012 d), and spread over the
+    whole periodic box (each half of each axis holds 50 +- 15 centres: a binomial's 3
+    standard deviations; a pour that clumps, or leaves spheres outside, fails)."""
+    cell = random_bed
+    L = cell.lengths[0]
+    x = cell.centres
+    gap = pm.min_distance(x, cell.lengths) / pm.D - 1
+    print(f"{len(x)} spheres, phi {cell.solid_fraction():.4f}, closest gap {gap:.4f} d")
+    assert len(x) == 100
+    assert abs(cell.solid_fraction() - 0.4) < 1e-9
+    assert x.min() >= 0 and x.max() <= L
+    assert gap >= 0.5 * pm.RANDOM_SKIN
+    for axis in range(3):
+        assert 35 <= np.sum(x[:, axis] < L / 2) <= 65
+
+
+def test_random_bed_coarse_drag_against_hill_koch_ladd(random_bed, tmp_path, foam_env):
+    """Stokes flow through the bed at d/h 4 (8,000 cells, ~15 s): K = F/(3 pi mu d U)
+    against Hill, Koch & Ladd's 18.52 at phi 0.4. Measured (2026-12-18) K = 14.79, -20 %
+    (-25 % against van der Hoef's 19.69): at 4 cells across a sphere the fluid sees
+    smaller spheres, as the simple-cubic cells do at d/h 8 (-4 to -16 %). The tolerance of
+    30 % is that error and a margin; a bed forced on one side of the patches only, or
+    the forcing not applied, is off by far more (the forcing bug of the sc case gave 3x).
+    At d/h 8 the bed is within ... (docs/validation.md#random-bed)."""
+    r = pm.run_cell(random_bed, tmp_path / "random", foam_env)
+    reference = pm.hill_koch_ladd(0.4)
+    print(f"K {r.K:.4f} vs Hill-Koch-Ladd {reference:.4f} ({100 * (r.K / reference - 1):+.1f} %), "
+          f"F_IB / rho G V {r.ib_force_ratio:.4f}, {r.steps} steps, {r.wall:.0f} s")
+    assert r.steady
+    assert abs(r.superficial / pm.U_BAR - 1) < 1e-3
+    assert abs(r.K / reference - 1) < 0.30
     assert abs(r.ib_force_ratio - 1) < 0.015

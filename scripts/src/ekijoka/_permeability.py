@@ -17,8 +17,16 @@ What K is:
 
 A particle whose forcing band or probes reach a cyclic patch is forced and loaded through
 its periodic images (ib/periodicLattice); UnitCell.boundary_clearance says by how many
-cells its probe shell stays off the patches (negative: the images are in use). The
-random bed (a LIGGGHTS pour of at least 100 spheres) is not built yet.
+cells its probe shell stays off the patches (negative: the images are in use).
+
+The random bed (pour_random_bed): LIGGGHTS inserts N spheres (default 100) at half their
+diameter into the periodic cube of the asked solid fraction (fix insert/pack, overlap
+check), grows them to their diameter plus a skin of 1 % in 50 increments with a viscous
+drag (frictionless, nearly elastic contacts), stirs them (Gaussian velocities, no drag)
+and lets them come to rest; the positions are dumped and the coupled run holds those
+spheres still as it holds the unit cells' (no integrator). No two centres closer than
+d. K as for sc (F/(3 pi mu d U), the total force per sphere), against van der Hoef et al.
+and Hill, Koch & Ladd; at Re_p = U d / nu of 1 and above (--re), against Ergun.
 
 References (published numbers, with their citations):
   Zick, A. A. & Homsy, G. M. 1982, J. Fluid Mech. 115:13, Table 2 (simple cubic);
@@ -27,8 +35,8 @@ References (published numbers, with their citations):
   & Tahir, M. I. 1984, Int. J. Multiphase Flow 10:515 (cylinders, series in phi,
   dilute; in the form Drummond & Tahir write them);
   van der Hoef, Beetstra & Kuipers 2005, J. Fluid Mech. 528:233, and Hill, Koch & Ladd
-  2001, J. Fluid Mech. 448:213 (random arrays, Stokes); Carman 1937 (Kozeny-Carman, 180)
-  and Ergun 1952 (150, 1.75)."""
+  2001, J. Fluid Mech. 448:213 (random arrays, Stokes); Carman 1937, Trans. IChemE 15:150
+  (Kozeny-Carman, 180) and Ergun 1952, Chem. Eng. Prog. 48:89 (150, 1.75)."""
 import math
 import re
 import shutil
@@ -61,6 +69,12 @@ D = 0.01            # particle diameter the fluid sees [m]
 NU = 1e-3           # kinematic viscosity [m^2/s]
 RHO = 1000.0        # density [kg/m^3]
 U_BAR = 1e-4        # superficial velocity [m/s]: Re = U d / nu = 1e-3
+RE_STOKES = 0.1     # below this Re_p = U d / nu a row is compared with the Stokes fits, above with Ergun
+COURANT = 0.1       # the time step is at most COURANT h / U (the inertial runs, --re)
+RANDOM_SPHERES = 100
+RANDOM_SKIN = 0.01  # the pour grows the spheres to (1 + skin) d: no two centres closer than that
+RANDOM_PHI_MAX = 0.55
+RANDOM_SEED = 15485863
 FLUID_RADIUS_RATIO_2D = 0.8     # the 2D default: the fluid sees cylinders of 0.8 R
 
 # The run (run_case): PIMPLE's correctors, the stages' time steps, when it is steady
@@ -163,7 +177,14 @@ def kozeny_carman(phi, constant=180.0):
     return constant * phi / (18 * (1 - phi) ** 3)
 
 
-def reference(array, phi):
+def ergun(phi, re, viscous=150.0, inertial=1.75):
+    """K = F/(3 pi mu d U) from Ergun's pressure drop (the total force per sphere,
+    -dp/dx V_s / phi): -dp/dx = 150 mu phi^2 U/(eps^3 d^2) + 1.75 rho phi U^2/(eps^3 d),
+    so K = (150 phi + 1.75 Re_p) / (18 eps^3), Re_p = U d / nu (superficial)."""
+    return (viscous * phi + inertial * re) / (18 * (1 - phi) ** 3)
+
+
+def reference(array, phi, re=0.0):
     """(K_ref, name) for the csv's reference column."""
     if array == "sc":
         k = zick_homsy(phi)
@@ -172,6 +193,8 @@ def reference(array, phi):
     if array in ("square2d", "hex2d"):
         return cylinder_reference(phi, array)
     if array == "random":
+        if re >= RE_STOKES:
+            return ergun(phi, re), "Ergun 1952"
         return van_der_hoef(phi), "van der Hoef et al. 2005"
     return van_der_hoef(phi), "van der Hoef et al. 2005 (random arrays)"
 
@@ -190,6 +213,13 @@ class UnitCell:
     centres: np.ndarray = field(repr=False)
     radius: float = D / 2       # the radius the fluid sees [m]
     radius_ratio: float = 1.0   # fluidRadiusRatio (2D)
+    u_bar: float = U_BAR        # the superficial velocity prescribed [m/s]
+    seed: int = 0               # random: the pour's seed (0: not poured yet)
+
+    @property
+    def re(self):
+        """Re_p = U d / nu, U superficial, d the diameter the fluid sees."""
+        return self.u_bar * 2 * self.radius / NU
 
     @property
     def dims(self):
@@ -233,6 +263,8 @@ class UnitCell:
     def boundary_clearance(self, probe=1.0):
         """Smallest distance [cells] from a particle's probe shell (radius + probe
         distance) to a cyclic patch; <= 0: its forcing goes through periodic images."""
+        if len(self.centres) == 0:
+            return float("nan")
         lo = np.zeros(3)
         hi = np.array(self.lengths)
         axes = range(self.dims)
@@ -240,9 +272,21 @@ class UnitCell:
         return (min(gaps) - self.radius) / self.h - probe
 
 
-def unit_cell(array, phi, res, radius_ratio=None):
+def unit_cell(array, phi, res, radius_ratio=None, re=None, spheres=RANDOM_SPHERES):
     """The unit cell of `array` at solid fraction phi and resolution d/h = res (the cell
-    count rounded to whole cells: the d/h built is UnitCell.d_over_h)."""
+    count rounded to whole cells: the d/h built is UnitCell.d_over_h); re: Re_p = U d / nu
+    (default: Stokes flow, U_BAR). A random cell has no centres until pour_random_bed."""
+    cell = _unit_cell(array, phi, res, radius_ratio, spheres)
+    if re is not None:
+        if re <= 0:
+            raise EkijokaError(f"--re {re}: must be positive")
+        if cell.dims == 2:
+            raise EkijokaError(f"--re {re}: the 2D arrays run in Stokes flow only; leave --re out")
+        cell.u_bar = re * NU / D
+    return cell
+
+
+def _unit_cell(array, phi, res, radius_ratio, spheres):
     if array not in ARRAYS:
         raise EkijokaError(f"--array {array}: unknown; valid: {', '.join(ARRAYS)}")
     if res <= 0:
@@ -263,9 +307,16 @@ def unit_cell(array, phi, res, radius_ratio=None):
         base = np.array([[0, 0, 0], [0.5, 0.5, 0], [0.5, 0, 0.5], [0, 0.5, 0.5]]) + 0.25
         return UnitCell(array, phi, res, (length,) * 3, (n,) * 3, base * length)
     if array == "random":
-        raise EkijokaError("--array random: the bed of a LIGGGHTS pour (100 spheres or more) is "
-                           "not built yet; at d/h 8 it is about 130,000 cells (references in the "
-                           "code: van der Hoef et al. 2005, Hill, Koch & Ladd 2001, Kozeny-Carman)")
+        if not 0 < phi <= RANDOM_PHI_MAX:
+            raise EkijokaError(f"--phi {phi}: the random bed's pour reaches 0 < phi <= {RANDOM_PHI_MAX}")
+        if spheres < 2:
+            raise EkijokaError(f"--spheres {spheres}: a random bed needs 2 or more (the issue asks 100)")
+        length = D * (spheres * math.pi / (6 * phi)) ** (1 / 3)
+        if length < 2 * D:
+            raise EkijokaError(f"--spheres {spheres}: the cube at phi {phi:g} is {length / D:.2f} d wide; "
+                               "a sphere would touch its own image: ask 8 or more")
+        n = max(2, round(res * length / D))
+        return UnitCell(array, phi, res, (length,) * 3, (n,) * 3, np.zeros((0, 3)))
     c = FLUID_RADIUS_RATIO_2D if radius_ratio is None else radius_ratio
     if not 0 < c <= 1:
         raise EkijokaError(f"--fluid-radius-ratio {c}: must be in (0, 1]")
@@ -298,9 +349,17 @@ PATCHES = (("left", "right", "(0 4 7 3)", "(1 2 6 5)"), ("bottom", "top", "(0 1 
            ("back", "front", "(0 3 2 1)", "(4 5 6 7)"))
 
 
+def dem_step(cell):
+    """LIGGGHTS's step [s]: DEM_STEP h^2/nu, or the Courant limit of the inertial runs."""
+    return min(DEM_STEP * cell.h ** 2 / NU, COURANT * cell.h / cell.u_bar)
+
+
 def time_steps(cell):
-    """The time step of each stage [s] (STAGES, in viscous times h^2/nu of a cell)."""
-    return [f * cell.h ** 2 / NU for f in STAGES]
+    """The time step of each stage [s] (STAGES, in viscous times h^2/nu of a cell; at most
+    COURANT h / U), a whole number of DEM steps."""
+    dem = dem_step(cell)
+    limit = COURANT * cell.h / cell.u_bar
+    return [max(1, math.floor(min(f * cell.h ** 2 / NU, limit) / dem + 1e-9)) * dem for f in STAGES]
 
 
 def write_case(cell: UnitCell, root, ib=""):
@@ -324,7 +383,7 @@ def write_case(cell: UnitCell, root, ib=""):
               + f"blocks (hex (0 1 2 3 4 5 6 7) ({nx} {ny} {nz}) simpleGrading (1 1 1));\n"
               + "boundary (\n " + "\n ".join(patches) + "\n);\n")
     bf = "boundaryField { " + " ".join(fields) + " }\n"
-    foam_file(root / "0/U", f"dimensions [0 1 -1 0 0 0 0];\ninternalField uniform ({U_BAR!r} 0 0);\n" + bf,
+    foam_file(root / "0/U", f"dimensions [0 1 -1 0 0 0 0];\ninternalField uniform ({cell.u_bar!r} 0 0);\n" + bf,
               cls="volVectorField")
     foam_file(root / "0/p", "dimensions [0 2 -2 0 0 0 0];\ninternalField uniform 0;\n" + bf, cls="volScalarField")
     dt = time_steps(cell)
@@ -355,7 +414,7 @@ PIMPLE { momentumPredictor yes; nOuterCorrectors %d; nCorrectors %d; nNonOrthogo
   pRefCell 0; pRefValue 0; }
 """ % (N_OUTER, N_CORRECTORS))
     foam_file(root / "system/fvOptions", f"""// the superficial velocity is prescribed; the driving gradient comes out
-drive {{ type meanVelocityForce; selectionMode all; fields (U); Ubar ({U_BAR!r} 0 0); }}
+drive {{ type meanVelocityForce; selectionMode all; fields (U); Ubar ({cell.u_bar!r} 0 0); }}
 """)
     foam_file(root / "constant/transportProperties", f"transportModel Newtonian;\nnu {NU!r};\nrho {RHO!r};\n")
     foam_file(root / "constant/turbulenceProperties", "simulationType laminar;\n")
@@ -367,12 +426,15 @@ drive {{ type meanVelocityForce; selectionMode all; fields (U); Ubar ({U_BAR!r} 
     foam_file(root / "constant/demProperties",
               f'deck "DEM/in.liggghts";\ncouplingInterval 1;\nimmersedBoundary {{ {ib} }}\n'
               # the speed guard's default comes from gravity (none here): 100 U
-              f"guards {{ maxVelocity {100 * U_BAR!r}; }}\n")
+              f"guards {{ maxVelocity {100 * cell.u_bar!r}; }}\n")
     dem_d = 2 * cell.radius / cell.radius_ratio
     atoms = "".join(f"create_atoms 1 single {float(x)!r} {float(y)!r} {float(z)!r} units box\n"
                     for x, y, z in cell.centres)
     # the particles are held still (no integrator) and touch nothing; soft contacts keep
     # the DEM step guard quiet. A later stage restarts from the last stage's state.
+    if len(cell.centres) == 0:
+        raise EkijokaError(f"{cell.array} phi {cell.phi:g}: no particles (a random bed is poured first: "
+                           "pour_random_bed)")
     deck = f"""# ekijoka bench-permeability: {cell.array} phi {cell.phi:g}, held particles, periodic box
 variable restart index 0
 variable restartFile index none
@@ -398,7 +460,7 @@ fix ct all property/global gammat_abs peratomtypepair 1 0.005
 fix mu all property/global coefficientFriction peratomtypepair 1 0.5
 pair_style gran model hooke/stiffness tangential history absolute_damping on
 pair_coeff * *
-timestep {DEM_STEP * cell.h ** 2 / NU!r}
+timestep {dem_step(cell)!r}
 if "${{restart}} == 1" then "jump SELF made"
 {atoms}set group all diameter {dem_d!r} density 2500
 label made
@@ -408,6 +470,121 @@ fix cfd2 all couple/cfd/force transfer_density yes
     (root / "DEM").mkdir(parents=True, exist_ok=True)
     (root / "DEM/in.liggghts").write_text(deck)
     return root
+
+
+# --- the random bed: a LIGGGHTS pour ---------------------------------------------------
+
+# The pour's DEM (SI, d = D): soft frictionless spheres (a contact of about 36 steps), a
+# viscous drag while they grow, a stir at STIR_SPEED, then the drag again until at rest
+POUR_STEP = 1e-4            # [s]
+POUR_GROWTH = (50, 400)     # increments, steps each
+STIR_SPEED = 10 * D         # [m/s], the standard deviation of each velocity component
+POUR_STIR_STEPS, POUR_REST_STEPS = 10000, 5000
+
+
+def _prime_at_least(n):
+    """LIGGGHTS's seeds are primes above 10000."""
+    n = max(int(n), 10007)
+    while any(n % k == 0 for k in range(2, math.isqrt(n) + 1)):
+        n += 1
+    return n
+
+
+def pour_deck(cell: UnitCell, seed):
+    """The LIGGGHTS input of a random bed's pour into the periodic cube of `cell`."""
+    lx, ly, lz = cell.lengths
+    d = 2 * cell.radius
+    d_final = (1 + RANDOM_SKIN) * d
+    n = round(cell.phi * lx * ly * lz / (math.pi / 6 * d ** 3))
+    seeds = [_prime_at_least(seed + 1000 * k) for k in range(6)]
+    steps, each = POUR_GROWTH
+    return f"""# ekijoka bench-permeability: a random bed of {n} spheres (d {d!r} m) at phi {cell.phi:g}
+# in a periodic cube: inserted at half size, grown to (1 + {RANDOM_SKIN:g}) d, stirred, at rest
+atom_style granular
+atom_modify map array
+boundary p p p
+newton off
+communicate single vel yes
+units si
+region box block 0 {lx!r} 0 {ly!r} 0 {lz!r} units box
+create_box 1 box
+neighbor {0.2 * d!r} bin
+neigh_modify delay 0
+fix kn all property/global kn peratomtypepair 1 1000.0
+fix kt all property/global kt peratomtypepair 1 250.0
+fix cn all property/global gamman_abs peratomtypepair 1 0.02
+fix ct all property/global gammat_abs peratomtypepair 1 0.01
+fix mu all property/global coefficientFriction peratomtypepair 1 0.0
+pair_style gran model hooke/stiffness tangential history absolute_damping on
+pair_coeff * *
+timestep {POUR_STEP!r}
+fix pts all particletemplate/sphere {seeds[0]} atom_type 1 density constant 2500 radius constant {d_final / 4!r}
+fix pdd all particledistribution/discrete {seeds[1]} 1 pts 1.0
+fix integr all nve/sphere
+fix ins all insert/pack seed {seeds[2]} distributiontemplate pdd insert_every once overlapcheck yes all_in yes particles_in_region {n} region box
+run 1
+unfix ins
+fix drag all viscous {5 * d!r}
+variable i loop {steps}
+label grow
+variable dk equal {d_final / 2!r}*(1+${{i}}/{steps})
+set group all diameter ${{dk}} density 2500
+run {each}
+next i
+jump SELF grow
+run {POUR_REST_STEPS // 2}
+unfix drag
+variable vx atom normal(0,{STIR_SPEED!r},{seeds[3]})
+variable vy atom normal(0,{STIR_SPEED!r},{seeds[4]})
+variable vz atom normal(0,{STIR_SPEED!r},{seeds[5]})
+velocity all set v_vx v_vy v_vz
+run {POUR_STIR_STEPS}
+fix drag all viscous {5 * d!r}
+run {POUR_REST_STEPS}
+write_dump all custom bed.dump id x y z radius
+"""
+
+
+def min_distance(centres, lengths):
+    """The smallest centre distance in a periodic box (nearest images)."""
+    x = np.asarray(centres, dtype=float)
+    L = np.asarray(lengths, dtype=float)
+    best = float("inf")
+    for i in range(len(x) - 1):
+        dx = x[i + 1:] - x[i]
+        dx -= L * np.round(dx / L)
+        best = min(best, float(np.sqrt((dx ** 2).sum(axis=1)).min()))
+    return best
+
+
+def pour_random_bed(cell: UnitCell, root, env, seed=RANDOM_SEED) -> UnitCell:
+    """Pour the random bed of `cell` with LIGGGHTS in root (replaced); returns the cell with
+    the bed's centres (refused if any two spheres of diameter d overlap, or spheres are
+    lost)."""
+    from dataclasses import replace
+
+    root = Path(root)
+    if root.exists():
+        shutil.rmtree(root)
+    root.mkdir(parents=True)
+    (root / "in.pour").write_text(pour_deck(cell, seed))
+    n = round(cell.phi * cell.volume / (math.pi / 6 * (2 * cell.radius) ** 3))
+    proc = subprocess.run(["mpirun", "-np", "1", "liggghts", "-in", "in.pour", "-log", "log.pour"], cwd=root,
+                          env=env, capture_output=True, text=True, errors="replace", timeout=600)
+    dump = root / "bed.dump"
+    if proc.returncode != 0 or not dump.is_file():
+        tail = "\n".join((proc.stdout + proc.stderr).splitlines()[-15:])
+        raise EkijokaError(f"{root}/in.pour: the LIGGGHTS pour failed ({proc.returncode}):\n{tail}")
+    data = np.loadtxt(dump, skiprows=9, ndmin=2)
+    data = data[np.argsort(data[:, 0])]
+    centres = data[:, 1:4]
+    if len(centres) != n:
+        raise EkijokaError(f"{dump}: {len(centres)} spheres, {n} asked; the pour lost some (see {root}/log.pour)")
+    gap = min_distance(centres, cell.lengths) / (2 * cell.radius) - 1
+    if gap < 0:
+        raise EkijokaError(f"{dump}: two spheres overlap by {-100 * gap:.2f} % of d after the pour; "
+                           f"raise POUR_REST_STEPS in _permeability.py")
+    return replace(cell, centres=centres, seed=seed)
 
 
 # --- run and measure -------------------------------------------------------------------

@@ -6,12 +6,15 @@ driven by OpenFOAM's meanVelocityForce (the superficial velocity prescribed, the
 measured); the particles are held still. --array sc (simple-cubic spheres, against Zick &
 Homsy 1982), square2d and hex2d (cylinders seen by the fluid at fluidRadiusRatio times
 the DEM radius, against Sangani & Acrivos 1982 and Gebart 1992), fcc (four spheres per
-cube, against the random-array correlations). A particle near a cyclic patch is forced
+cube, against the random-array correlations), random (a LIGGGHTS pour of --spheres
+spheres, default 100, held still: against van der Hoef et al. 2005 and Hill, Koch & Ladd
+2001 in Stokes flow, its Darcy permeability against Kozeny-Carman, and with --re 1 5 20
+the pressure drop against Ergun 1952; the pour stays in OUTDIR/cases/). A particle near a cyclic patch is forced
 through its periodic images (clearance_cells < 0: its probe shell crosses a patch).
 K (the csv's header line says which):
 
-  sc:               K = F / (6 pi mu a U), F the force on a sphere including the
-                    mean-gradient part (rho G V_cell at steady state), U superficial;
+  sc, fcc, random:  K = F / (6 pi mu a U), F the force on a sphere including the
+                    mean-gradient part (rho G V_cell / N at steady state), U superficial;
   square2d, hex2d:  K = k / R^2, k the Darcy permeability, R the fluid's cylinder radius.
 
 Writes OUTDIR/permeability.csv (array, phi, d_over_h, K, reference, error, order, ...),
@@ -33,7 +36,9 @@ K_DEFINITION = {"sc": "K = F/(6 pi mu a U) (Zick & Homsy); F includes the mean-g
                 "hex2d": "K = k/R^2 (Darcy permeability over the fluid's cylinder radius squared)"}
 FIELDS = ["array", "phi", "d_over_h", "K", "reference", "error", "order", "reference_name", "cells",
           "clearance_cells", "ib_force_ratio", "gradient", "superficial_velocity", "steps", "steady",
-          "wall_s", "note"]
+          "wall_s", "note", "re", "spheres", "min_gap", "darcy_k", "K_van_der_hoef", "K_hill_koch_ladd",
+          "K_kozeny_carman", "K_ergun"]
+TEXT_FIELDS = ("array", "reference_name", "note", "steady")
 
 
 def add_parser(sub):
@@ -48,8 +53,16 @@ def add_parser(sub):
                    help="d/h (default 8 12 16; d the diameter the fluid sees)")
     p.add_argument("--fluid-radius-ratio", type=float, default=pm.FLUID_RADIUS_RATIO_2D,
                    help=f"2D: fluidRadiusRatio (default {pm.FLUID_RADIUS_RATIO_2D})")
-    p.add_argument("--max-cells", type=int, default=40000,
-                   help="skip a case of more cells than this (default 40000: minutes on one core)")
+    p.add_argument("--max-cells", type=int, default=None,
+                   help="skip a case of more cells than this (default 40000: minutes on one core; "
+                   "random 100000)")
+    p.add_argument("--re", nargs="+", type=float, default=None,
+                   help="3D: particle Reynolds numbers U d / nu, U superficial (default 0.001: Stokes flow); "
+                   "from 0.1 on a random bed's row is compared with Ergun")
+    p.add_argument("--spheres", type=int, default=pm.RANDOM_SPHERES,
+                   help=f"random: spheres in the bed (default {pm.RANDOM_SPHERES})")
+    p.add_argument("--seed", type=int, default=pm.RANDOM_SEED,
+                   help=f"random: the pour's seed (default {pm.RANDOM_SEED})")
     p.add_argument("--ib", default="", help='extra immersedBoundary entries, e.g. "forcingBand 0.4;"')
     p.add_argument("-np", "--np", type=int, default=1, help="MPI ranks (default 1)")
     p.add_argument("--reuse", action="store_true", help="read OUTDIR/permeability.csv's rows instead of running "
@@ -57,9 +70,18 @@ def add_parser(sub):
 
 
 def _row(cell, result=None, note=""):
-    ref, ref_name = pm.reference(cell.array, cell.phi)
+    ref, ref_name = pm.reference(cell.array, cell.phi, cell.re)
     K = result.K if result else float("nan")
-    return dict(array=cell.array, phi=cell.phi, d_over_h=round(cell.d_over_h, 3), K=K, reference=ref,
+    nan = float("nan")
+    three_d = cell.dims == 3
+    gap = pm.min_distance(cell.centres, cell.lengths) / (2 * cell.radius) - 1 if len(cell.centres) > 1 else nan
+    return dict(re=cell.re, spheres=len(cell.centres), min_gap=gap,
+                darcy_k=pm.NU * result.superficial / result.gradient if result and three_d else nan,
+                K_van_der_hoef=pm.van_der_hoef(cell.phi) if three_d else nan,
+                K_hill_koch_ladd=pm.hill_koch_ladd(cell.phi) if three_d else nan,
+                K_kozeny_carman=pm.kozeny_carman(cell.phi) if three_d else nan,
+                K_ergun=pm.ergun(cell.phi, cell.re) if three_d else nan,
+                array=cell.array, phi=cell.phi, d_over_h=round(cell.d_over_h, 3), K=K, reference=ref,
                 error=K / ref - 1 if result and np.isfinite(ref) else float("nan"), order=float("nan"),
                 reference_name=ref_name, cells=int(np.prod(cell.cells)),
                 clearance_cells=round(cell.boundary_clearance(), 3),
@@ -79,20 +101,25 @@ def _previous(out):
     rows = {}
     for r in csv.DictReader(lines):
         for k in FIELDS:
-            if k not in ("array", "reference_name", "note", "steady"):
-                r[k] = float(r[k])
+            if k not in TEXT_FIELDS:
+                r[k] = float(r.get(k) or "nan")
+        if not np.isfinite(r["re"]):        # a csv from before --re: Stokes flow
+            r["re"] = pm.U_BAR * pm.D / pm.NU
         r["steady"] = r["steady"] == "True"
         # the references as the code has them now
-        r["reference"], r["reference_name"] = pm.reference(r["array"], r["phi"])
+        r["reference"], r["reference_name"] = pm.reference(r["array"], r["phi"], r["re"])
         r["error"] = r["K"] / r["reference"] - 1 if np.isfinite(r["reference"]) else float("nan")
         if np.isfinite(r["K"]):     # a case not run then is run now
-            rows[(r["array"], round(r["phi"], 6), round(r["d_over_h"], 3))] = r
+            rows[(r["array"], round(r["phi"], 6), round(r["d_over_h"], 3), round(r["re"], 6))] = r
     return rows
 
 
 def run(args):
     if args.np < 1:
         raise EkijokaError(f"-np {args.np}: at least 1")
+    if args.re and not set(args.array) & set(pm.THREE_D):
+        raise EkijokaError("--re: for the 3D arrays (sc, fcc, random); the 2D ones run in Stokes flow")
+    beds = {}       # random: phi -> the poured cell (one pour per solid fraction, any d/h, Re)
     out = Path(args.outdir)
     out.mkdir(parents=True, exist_ok=True)
     previous = _previous(out) if args.reuse else {}
@@ -101,9 +128,11 @@ def run(args):
     start = time.perf_counter()
     for array in args.array:
         for phi in (args.phi or pm.PHI_DEFAULT[array]):
-            for res in args.res:
-                cell = pm.unit_cell(array, phi, res, args.fluid_radius_ratio)
-                key = (array, round(phi, 6), round(cell.d_over_h, 3))
+            for res, re in ((r, e) for r in args.res for e in (args.re or [None])):
+                if re is not None and array not in pm.THREE_D:
+                    continue
+                cell = pm.unit_cell(array, phi, res, args.fluid_radius_ratio, re=re, spheres=args.spheres)
+                key = (array, round(phi, 6), round(cell.d_over_h, 3), round(cell.re, 6))
                 if key in previous:
                     rows.append(previous[key])
                     continue
@@ -112,12 +141,21 @@ def run(args):
                     rows.append(_row(cell, note=misfit + "; not run"))
                     print(f"ekijoka: {array} phi {phi:g} d/h {cell.d_over_h:.2f}: {rows[-1]['note']}")
                     continue
-                if np.prod(cell.cells) > args.max_cells:
+                max_cells = args.max_cells or (100000 if array == "random" else 40000)
+                if np.prod(cell.cells) > max_cells:
                     rows.append(_row(cell, note=f"{np.prod(cell.cells)} cells, over --max-cells; not run"))
                     print(f"ekijoka: {array} phi {phi:g} d/h {cell.d_over_h:.2f}: {rows[-1]['note']}")
                     continue
                 env = env or foam_env()
-                tag = f"{array}_phi{phi:g}_res{res:g}"
+                tag = f"{array}_phi{phi:g}_res{res:g}" + ("" if re is None else f"_re{re:g}")
+                if array == "random":
+                    if phi not in beds:
+                        beds[phi] = pm.pour_random_bed(cell, out / "cases" / f"random_phi{phi:g}_pour", env,
+                                                       args.seed)
+                        print(f"ekijoka: random phi {phi:g}: poured {len(beds[phi].centres)} spheres in a "
+                              f"{cell.lengths[0] / pm.D:.3f} d cube, closest centres "
+                              f"{pm.min_distance(beds[phi].centres, cell.lengths) / pm.D:.4f} d", flush=True)
+                    cell.centres, cell.seed = beds[phi].centres, beds[phi].seed
                 try:
                     result = pm.run_cell(cell, out / "cases" / tag, env, nprocs=args.np, ib=args.ib)
                 except EkijokaError as err:
@@ -129,7 +167,7 @@ def run(args):
                 note = "" if result.steady else "not steady at the end of the run"
                 rows.append(_row(cell, result, note))
                 r = rows[-1]
-                print(f"ekijoka: {array} phi {phi:g} d/h {r['d_over_h']:.2f}: K {r['K']:.4g}, "
+                print(f"ekijoka: {array} phi {phi:g} d/h {r['d_over_h']:.2f} Re {r['re']:.3g}: K {r['K']:.4g}, "
                       f"{r['reference_name']} {r['reference']:.4g}, error {100 * r['error']:+.2f} %, "
                       f"IB force / rho G V {r['ib_force_ratio']:.4f}, {r['steps']} steps, {r['wall_s']:.0f} s",
                       flush=True)
@@ -166,11 +204,38 @@ def markdown_table(rows):
                      f"{_fmt(r['reference'], '.4g')} ({r['reference_name']}) | {err} | {_fmt(r['order'], '.2f')} | "
                      f"{_fmt(r['ib_force_ratio'], '.4f')} | {int(r['steps'])} | {r['wall_s']:.0f} | {r['note']} |")
     lines.append("")
+    lines += random_table(rows)
     for (array, phi), (order, (lo, hi)) in pm.order_fits(rows).items():
         if np.isfinite(order):
             lines.append(f"- {array} phi {phi:g}: order {order:.2f} (least-squares fit of ln|error| "
                          f"against ln(d/h), d/h {lo:.1f} to {hi:.1f})")
     return "\n".join(lines) + "\n"
+
+
+def _err(k, ref):
+    return "" if not (np.isfinite(k) and np.isfinite(ref)) else f"{format(ref, '.4g')} ({100 * (k / ref - 1):+.1f} %)"
+
+
+def random_table(rows):
+    """The random bed's rows against every reference: K against van der Hoef, Hill-Koch-
+    Ladd, Kozeny-Carman (as K) and Ergun; the Darcy permeability against Kozeny-Carman's."""
+    sel = [r for r in rows if r["array"] == "random" and np.isfinite(r["K"])]
+    if not sel:
+        return []
+    lines = ["Random bed: K = F/(3 pi mu d U) (total force per sphere); Re_p = U d / nu; "
+             "k = nu U / G the Darcy permeability, k_KC = eps^3 d^2 / (180 phi^2).", "",
+             "| phi | spheres | closest gap [d] | Re_p | d/h | cells | K | van der Hoef 2005 | Hill-Koch-Ladd 2001 "
+             "| Kozeny-Carman (180) | Ergun 1952 | k [m^2] | k / k_KC | IB force / rho G V | steps | wall [s] |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in sel:
+        stokes = r["re"] < pm.RE_STOKES
+        lines.append(f"| {r['phi']:g} | {int(r['spheres'])} | {r['min_gap']:.4f} | {r['re']:.3g} | {r['d_over_h']:.2f} | "
+                     f"{int(r['cells'])} | {r['K']:.4g} | {_err(r['K'], r['K_van_der_hoef']) if stokes else ''} | "
+                     f"{_err(r['K'], r['K_hill_koch_ladd']) if stokes else ''} | {_err(r['K'], r['K_kozeny_carman'])} | "
+                     f"{_err(r['K'], r['K_ergun'])} | {r['darcy_k']:.4g} | "
+                     f"{r['K_kozeny_carman'] / r['K'] if stokes else float('nan'):.3f} | "
+                     f"{r['ib_force_ratio']:.4f} | {int(r['steps'])} | {r['wall_s']:.0f} |")
+    return lines + [""]
 
 
 def plot(rows, path, radius_ratio):
@@ -184,6 +249,8 @@ def plot(rows, path, radius_ratio):
     for col, array in enumerate(arrays):
         ax, ax2 = axes[0][col], axes[1][col]
         sel = [r for r in rows if r["array"] == array]
+        inertial = [r for r in sel if r["re"] >= pm.RE_STOKES and np.isfinite(r["K"])]
+        sel = [r for r in sel if r["re"] < pm.RE_STOKES] or sel
         phis = np.array(sorted({r["phi"] for r in sel}))
         grid = np.linspace(max(0.01, 0.5 * phis.min()), min(phis.max() * 1.05, 0.9), 200)
         if array == "sc":
@@ -204,7 +271,8 @@ def plot(rows, path, radius_ratio):
                 ax.plot([r["phi"] for r in pts], [r["K"] for r in pts], "o", label=f"Ekijoka, d/h ~ {res}")
         ax.set_yscale("log")
         title = {"sc": "simple-cubic spheres", "fcc": "fcc spheres (against random-array fits)", "square2d": f"square cylinders (c = {radius_ratio:g})",
-                 "hex2d": f"hexagonal cylinders (c = {radius_ratio:g})"}.get(array, array)
+                 "hex2d": f"hexagonal cylinders (c = {radius_ratio:g})",
+                 "random": "random bed (LIGGGHTS pour), Stokes"}.get(array, array)
         ax.set(xlabel="solid fraction phi", ylabel=K_DEFINITION[array].split(" (")[0].split(";")[0],
                title=title)
         ax.grid(True, which="both", lw=0.3)
@@ -215,10 +283,23 @@ def plot(rows, path, radius_ratio):
             if pts:
                 ax2.loglog([r["d_over_h"] for r in pts], [abs(r["error"]) for r in pts], "o-",
                            label=f"phi {phi:g}")
-        ax2.set(xlabel="d/h", ylabel="|K / reference - 1|", title="convergence")
-        xs = np.array([6.0, 30.0])
-        for p, style in ((1, ":"), (2, "--")):
-            ax2.loglog(xs, 0.1 * (xs / xs[0]) ** (-p), "k" + style, lw=0.7, label=f"order {p}")
+        if inertial:
+            # the pressure drop against Re_p, as K (at fixed U, K is -dp/dx over its Stokes scale)
+            ax2.cla()
+            pts = sorted(inertial + [r for r in sel if np.isfinite(r["K"])], key=lambda r: r["re"])
+            phi = pts[0]["phi"]
+            re_grid = np.logspace(-1, np.log10(max(r["re"] for r in pts) * 2), 100)
+            ax2.semilogx(re_grid, [pm.ergun(phi, e) for e in re_grid], "k-", lw=0.8, label="Ergun 1952 (150, 1.75)")
+            ax2.semilogx(re_grid, [pm.ergun(phi, e, viscous=180) for e in re_grid], "k--", lw=0.8,
+                         label="Kozeny-Carman 180 + Ergun's 1.75")
+            ax2.semilogx([max(r["re"], 0.1) for r in pts], [r["K"] for r in pts], "o",
+                         label=f"Ekijoka, phi {phi:g} (Stokes row at Re 0.1)")
+            ax2.set(xlabel="Re_p = U d / nu", ylabel="K = F/(3 pi mu d U)", title="pressure drop against Re_p")
+        else:
+            ax2.set(xlabel="d/h", ylabel="|K / reference - 1|", title="convergence")
+            xs = np.array([6.0, 30.0])
+            for p, style in ((1, ":"), (2, "--")):
+                ax2.loglog(xs, 0.1 * (xs / xs[0]) ** (-p), "k" + style, lw=0.7, label=f"order {p}")
         ax2.grid(True, which="both", lw=0.3)
         ax2.legend(fontsize=7)
     fig.tight_layout()
