@@ -727,12 +727,12 @@ def observed_orders(rows):
     when either is missing)."""
     for r in rows:
         r["order"] = float("nan")
-    keys = {(r["array"], r["phi"]) for r in rows}
+    keys = {(r["array"], r["phi"], r.get("re", 0.0)) for r in rows}
     for key in keys:
-        sel = sorted((r for r in rows if (r["array"], r["phi"]) == key and np.isfinite(r["error"])),
+        sel = sorted((r for r in rows if (r["array"], r["phi"], r.get("re", 0.0)) == key and np.isfinite(r["error"])),
                      key=lambda r: r["d_over_h"])
         for a, b in zip(sel, sel[1:]):
-            if a["error"] != 0 and b["error"] != 0:
+            if a["error"] != 0 and b["error"] != 0 and a["d_over_h"] != b["d_over_h"]:
                 b["order"] = -math.log(abs(b["error"]) / abs(a["error"])) / math.log(b["d_over_h"] / a["d_over_h"])
     return rows
 
@@ -743,7 +743,9 @@ def order_fits(rows):
     of one sign; otherwise nan)."""
     out = {}
     for key in dict.fromkeys((r["array"], r["phi"]) for r in rows):
-        sel = [r for r in rows if (r["array"], r["phi"]) == key and np.isfinite(r["error"]) and r["error"] != 0]
+        # Stokes rows only (an order in d/h is one of a fixed flow: --re rows apart)
+        sel = [r for r in rows if (r["array"], r["phi"]) == key and np.isfinite(r["error"]) and r["error"] != 0
+               and r.get("re", 0.0) < RE_STOKES]
         res = [r["d_over_h"] for r in sel]
         if len(sel) < 3 or len({np.sign(r["error"]) for r in sel}) > 1:
             out[key] = (float("nan"), (min(res, default=float("nan")), max(res, default=float("nan"))))

@@ -66,7 +66,7 @@ def add_parser(sub):
     p.add_argument("--ib", default="", help='extra immersedBoundary entries, e.g. "forcingBand 0.4;"')
     p.add_argument("-np", "--np", type=int, default=1, help="MPI ranks (default 1)")
     p.add_argument("--reuse", action="store_true", help="read OUTDIR/permeability.csv's rows instead of running "
-                   "those cases again (same array, phi and d/h)")
+                   "those cases again (same array, phi, d/h and Re); its rows not asked for this time are kept")
 
 
 def _row(cell, result=None, note=""):
@@ -108,6 +108,9 @@ def _previous(out):
         r["steady"] = r["steady"] == "True"
         # the references as the code has them now
         r["reference"], r["reference_name"] = pm.reference(r["array"], r["phi"], r["re"])
+        if r["array"] in pm.THREE_D:
+            r.update(K_van_der_hoef=pm.van_der_hoef(r["phi"]), K_hill_koch_ladd=pm.hill_koch_ladd(r["phi"]),
+                     K_kozeny_carman=pm.kozeny_carman(r["phi"]), K_ergun=pm.ergun(r["phi"], r["re"]))
         r["error"] = r["K"] / r["reference"] - 1 if np.isfinite(r["reference"]) else float("nan")
         if np.isfinite(r["K"]):     # a case not run then is run now
             rows[(r["array"], round(r["phi"], 6), round(r["d_over_h"], 3), round(r["re"], 6))] = r
@@ -134,7 +137,7 @@ def run(args):
                 cell = pm.unit_cell(array, phi, res, args.fluid_radius_ratio, re=re, spheres=args.spheres)
                 key = (array, round(phi, 6), round(cell.d_over_h, 3), round(cell.re, 6))
                 if key in previous:
-                    rows.append(previous[key])
+                    rows.append(previous.pop(key))
                     continue
                 misfit = cell.dem_misfit()
                 if misfit:
@@ -171,6 +174,9 @@ def run(args):
                       f"{r['reference_name']} {r['reference']:.4g}, error {100 * r['error']:+.2f} %, "
                       f"IB force / rho G V {r['ib_force_ratio']:.4f}, {r['steps']} steps, {r['wall_s']:.0f} s",
                       flush=True)
+    # --reuse: a table made in passes keeps the rows of the earlier ones
+    rows += previous.values()
+    rows.sort(key=lambda r: (pm.ARRAYS.index(r["array"]), r["phi"], r["re"], r["d_over_h"]))
     pm.observed_orders(rows)
     write_csv(rows, out / "permeability.csv", args.array)
     table = markdown_table(rows)
@@ -233,7 +239,7 @@ def random_table(rows):
                      f"{int(r['cells'])} | {r['K']:.4g} | {_err(r['K'], r['K_van_der_hoef']) if stokes else ''} | "
                      f"{_err(r['K'], r['K_hill_koch_ladd']) if stokes else ''} | {_err(r['K'], r['K_kozeny_carman'])} | "
                      f"{_err(r['K'], r['K_ergun'])} | {r['darcy_k']:.4g} | "
-                     f"{r['K_kozeny_carman'] / r['K'] if stokes else float('nan'):.3f} | "
+                     f"{_fmt(r['K_kozeny_carman'] / r['K'] if stokes else float('nan'), '.3f')} | "
                      f"{r['ib_force_ratio']:.4f} | {int(r['steps'])} | {r['wall_s']:.0f} |")
     return lines + [""]
 
@@ -292,8 +298,10 @@ def plot(rows, path, radius_ratio):
             ax2.semilogx(re_grid, [pm.ergun(phi, e) for e in re_grid], "k-", lw=0.8, label="Ergun 1952 (150, 1.75)")
             ax2.semilogx(re_grid, [pm.ergun(phi, e, viscous=180) for e in re_grid], "k--", lw=0.8,
                          label="Kozeny-Carman 180 + Ergun's 1.75")
-            ax2.semilogx([max(r["re"], 0.1) for r in pts], [r["K"] for r in pts], "o",
-                         label=f"Ekijoka, phi {phi:g} (Stokes row at Re 0.1)")
+            for res in sorted({round(r["d_over_h"]) for r in pts}):
+                at = [r for r in pts if round(r["d_over_h"]) == res]
+                ax2.semilogx([max(r["re"], 0.1) for r in at], [r["K"] for r in at], "o",
+                             label=f"Ekijoka, phi {phi:g}, d/h ~ {res} (Stokes at Re 0.1)")
             ax2.set(xlabel="Re_p = U d / nu", ylabel="K = F/(3 pi mu d U)", title="pressure drop against Re_p")
         else:
             ax2.set(xlabel="d/h", ylabel="|K / reference - 1|", title="convergence")
