@@ -184,6 +184,21 @@ def ergun(phi, re, viscous=150.0, inertial=1.75):
     return (viscous * phi + inertial * re) / (18 * (1 - phi) ** 3)
 
 
+def beetstra(phi, re):
+    """K (total force) of a random array at Re_p = U d / nu from Beetstra, van der Hoef &
+    Kuipers (2007), AIChE J. 53:489, eq. 16: their F (the drag without the mean-gradient
+    part, van der Hoef's convention; Re = eps |u_f - u_p| d / nu, here U d / nu) is
+    10 phi/eps^2 + eps^2 (1 + 1.5 sqrt(phi)) + 0.413 Re/(24 eps^2) (1/eps + 3 eps phi +
+    8.4 Re^-0.343) / (1 + 10^(3 phi) Re^(-(1 + 4 phi)/2)); K = F / eps as for
+    van_der_hoef. Its Stokes limit is van der Hoef et al.'s."""
+    e = 1 - phi
+    f = 10 * phi / e ** 2 + e ** 2 * (1 + 1.5 * math.sqrt(phi))
+    if re > 0:
+        f += (0.413 * re / (24 * e ** 2) * (1 / e + 3 * e * phi + 8.4 * re ** -0.343)
+              / (1 + 10 ** (3 * phi) * re ** (-(1 + 4 * phi) / 2)))
+    return f / e
+
+
 def reference(array, phi, re=0.0):
     """(K_ref, name) for the csv's reference column."""
     if array == "sc":

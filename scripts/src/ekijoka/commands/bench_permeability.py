@@ -37,7 +37,7 @@ K_DEFINITION = {"sc": "K = F/(6 pi mu a U) (Zick & Homsy); F includes the mean-g
 FIELDS = ["array", "phi", "d_over_h", "K", "reference", "error", "order", "reference_name", "cells",
           "clearance_cells", "ib_force_ratio", "gradient", "superficial_velocity", "steps", "steady",
           "wall_s", "note", "re", "spheres", "min_gap", "darcy_k", "K_van_der_hoef", "K_hill_koch_ladd",
-          "K_kozeny_carman", "K_ergun"]
+          "K_kozeny_carman", "K_ergun", "K_beetstra"]
 TEXT_FIELDS = ("array", "reference_name", "note", "steady")
 
 
@@ -81,6 +81,7 @@ def _row(cell, result=None, note=""):
                 K_hill_koch_ladd=pm.hill_koch_ladd(cell.phi) if three_d else nan,
                 K_kozeny_carman=pm.kozeny_carman(cell.phi) if three_d else nan,
                 K_ergun=pm.ergun(cell.phi, cell.re) if three_d else nan,
+                K_beetstra=pm.beetstra(cell.phi, cell.re) if three_d else nan,
                 array=cell.array, phi=cell.phi, d_over_h=round(cell.d_over_h, 3), K=K, reference=ref,
                 error=K / ref - 1 if result and np.isfinite(ref) else float("nan"), order=float("nan"),
                 reference_name=ref_name, cells=int(np.prod(cell.cells)),
@@ -110,7 +111,8 @@ def _previous(out):
         r["reference"], r["reference_name"] = pm.reference(r["array"], r["phi"], r["re"])
         if r["array"] in pm.THREE_D:
             r.update(K_van_der_hoef=pm.van_der_hoef(r["phi"]), K_hill_koch_ladd=pm.hill_koch_ladd(r["phi"]),
-                     K_kozeny_carman=pm.kozeny_carman(r["phi"]), K_ergun=pm.ergun(r["phi"], r["re"]))
+                     K_kozeny_carman=pm.kozeny_carman(r["phi"]), K_ergun=pm.ergun(r["phi"], r["re"]),
+                     K_beetstra=pm.beetstra(r["phi"], r["re"]))
         r["error"] = r["K"] / r["reference"] - 1 if np.isfinite(r["reference"]) else float("nan")
         if np.isfinite(r["K"]):     # a case not run then is run now
             rows[(r["array"], round(r["phi"], 6), round(r["d_over_h"], 3), round(r["re"], 6))] = r
@@ -231,14 +233,14 @@ def random_table(rows):
     lines = ["Random bed: K = F/(3 pi mu d U) (total force per sphere); Re_p = U d / nu; "
              "k = nu U / G the Darcy permeability, k_KC = eps^3 d^2 / (180 phi^2).", "",
              "| phi | spheres | closest gap [d] | Re_p | d/h | cells | K | van der Hoef 2005 | Hill-Koch-Ladd 2001 "
-             "| Kozeny-Carman (180) | Ergun 1952 | k [m^2] | k / k_KC | IB force / rho G V | steps | wall [s] |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| Kozeny-Carman (180) | Ergun 1952 | Beetstra 2007 | k [m^2] | k / k_KC | IB force / rho G V | steps | wall [s] |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in sel:
         stokes = r["re"] < pm.RE_STOKES
         lines.append(f"| {r['phi']:g} | {int(r['spheres'])} | {r['min_gap']:.4f} | {r['re']:.3g} | {r['d_over_h']:.2f} | "
                      f"{int(r['cells'])} | {r['K']:.4g} | {_err(r['K'], r['K_van_der_hoef']) if stokes else ''} | "
                      f"{_err(r['K'], r['K_hill_koch_ladd']) if stokes else ''} | {_err(r['K'], r['K_kozeny_carman'])} | "
-                     f"{_err(r['K'], r['K_ergun'])} | {r['darcy_k']:.4g} | "
+                     f"{_err(r['K'], r['K_ergun'])} | {_err(r['K'], r['K_beetstra'])} | {r['darcy_k']:.4g} | "
                      f"{_fmt(r['K_kozeny_carman'] / r['K'] if stokes else float('nan'), '.3f')} | "
                      f"{r['ib_force_ratio']:.4f} | {int(r['steps'])} | {r['wall_s']:.0f} |")
     return lines + [""]
@@ -298,6 +300,8 @@ def plot(rows, path, radius_ratio):
             ax2.semilogx(re_grid, [pm.ergun(phi, e) for e in re_grid], "k-", lw=0.8, label="Ergun 1952 (150, 1.75)")
             ax2.semilogx(re_grid, [pm.ergun(phi, e, viscous=180) for e in re_grid], "k--", lw=0.8,
                          label="Kozeny-Carman 180 + Ergun's 1.75")
+            ax2.semilogx(re_grid, [pm.beetstra(phi, e) for e in re_grid], "k:", lw=1.0,
+                         label="Beetstra et al. 2007 (eq. 16)")
             for res in sorted({round(r["d_over_h"]) for r in pts}):
                 at = [r for r in pts if round(r["d_over_h"]) == res]
                 ax2.semilogx([max(r["re"], 0.1) for r in at], [r["K"] for r in at], "o",
