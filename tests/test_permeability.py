@@ -1,5 +1,6 @@
-"""Permeability of a periodic array of fixed spheres (`ekijoka bench-permeability`): one
-coarse simple-cubic point against Zick & Homsy (1982)."""
+"""Permeability of periodic arrays of fixed spheres (`ekijoka bench-permeability`): one
+coarse simple-cubic point against Zick & Homsy (1982); the random bed's LIGGGHTS pour and
+one coarse point of it against Hill, Koch & Ladd (2001)."""
 import numpy as np
 import pytest
 
@@ -70,7 +71,9 @@ def test_random_bed_coarse_drag_against_hill_koch_ladd(random_bed, tmp_path, foa
     smaller spheres, as the simple-cubic cells do at d/h 8 (-4 to -16 %). The tolerance of
     30 % is that error and a margin; a bed forced on one side of the patches only, or
     the forcing not applied, is off by far more (the forcing bug of the sc case gave 3x).
-    At d/h 8 the bed is within ... (docs/validation.md#random-bed)."""
+    The same bed (the same pour and seed) at d/h 8 gives 16.98 (-8.3 %), at d/h 12 17.76
+    (-4.1 %) (docs/validation.md#random-bed-a-liggghts-pour). The IB's load equals the
+    driving gradient times the cell's volume within 1.5 % (measured 0.998)."""
     r = pm.run_cell(random_bed, tmp_path / "random", foam_env)
     reference = pm.hill_koch_ladd(0.4)
     print(f"K {r.K:.4f} vs Hill-Koch-Ladd {reference:.4f} ({100 * (r.K / reference - 1):+.1f} %), "

@@ -592,7 +592,9 @@ def pour_random_bed(cell: UnitCell, root, env, seed=RANDOM_SEED) -> UnitCell:
         raise EkijokaError(f"{root}/in.pour: the LIGGGHTS pour failed ({proc.returncode}):\n{tail}")
     data = np.loadtxt(dump, skiprows=9, ndmin=2)
     data = data[np.argsort(data[:, 0])]
-    centres = data[:, 1:4]
+    # LIGGGHTS wraps a centre into the box only when it rebuilds its lists: one dumped
+    # a little past a face is wrapped here (create_atoms single would drop it)
+    centres = np.mod(data[:, 1:4], np.array(cell.lengths))
     if len(centres) != n:
         raise EkijokaError(f"{dump}: {len(centres)} spheres, {n} asked; the pour lost some (see {root}/log.pour)")
     gap = min_distance(centres, cell.lengths) / (2 * cell.radius) - 1
@@ -722,6 +724,9 @@ def run_case(cell: UnitCell, root, env, nprocs=1, timeout=None) -> PermeabilityR
     superficial = float(np.mean(U[:, 0]))      # uniform cells: the volume mean
     ib = read_particles(root / "postProcessing/particles.csv")
     rows = ib["time"] == ib.times[-1]
+    if int(np.sum(rows)) != len(cell.centres):
+        raise EkijokaError(f"{root}/DEM/in.liggghts: LIGGGHTS holds {int(np.sum(rows))} particles, the cell "
+                           f"{len(cell.centres)} (a centre outside the box is not created); K would be wrong")
     ib_force = float(np.sum(ib["fx"][rows]))
     if cell.dims == 2:
         # the IB sends LIGGGHTS the disk's load times the sphere/disk mass ratio
