@@ -9,8 +9,9 @@ the DEM radius, against Sangani & Acrivos 1982 and Gebart 1992), fcc (four spher
 cube, against the random-array correlations), random (a LIGGGHTS pour of --spheres
 spheres, default 100, held still: against van der Hoef et al. 2005 and Hill, Koch & Ladd
 2001 in Stokes flow, its Darcy permeability against Kozeny-Carman, and with --re 1 5 20
-the pressure drop against Ergun 1952; the pour stays in OUTDIR/cases/). A particle near a cyclic patch is forced
-through its periodic images (clearance_cells < 0: its probe shell crosses a patch).
+the pressure drop against Ergun 1952 and Beetstra et al. 2007; the pour stays in
+OUTDIR/cases/). A particle near a cyclic patch is forced through its periodic images
+(clearance_cells < 0: its probe shell crosses a patch).
 K (the csv's header line says which):
 
   sc, fcc, random:  K = F / (6 pi mu a U), F the force on a sphere including the
