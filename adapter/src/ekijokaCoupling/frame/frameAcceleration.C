@@ -9,7 +9,8 @@ Foam::ekijoka::frameAcceleration::frameAcceleration(const fvMesh& mesh)
 {
     // where fv::options looks: constant/ first, then system/
     const Time& runTime = mesh.time();
-    for (const fileName& dir : {runTime.constant(), runTime.system()})
+    const fileName dirs[] = {runTime.constant(), runTime.system()};
+    for (const fileName& dir : dirs)
     {
         IOobject io
         (
