@@ -49,9 +49,14 @@ def goals(rec):
     shaking = (rec.t > s.start) & (rec.t <= s.end)
     before = (rec.t <= s.start) & (rec.t >= min(0.02, s.start / 2))   # after the start's transient
     rows = []
+    # the residual part: r_u averaged over one shaking period (the inertial pressure of
+    # the shaking swings both ways within it)
+    period = 1 / s.frequency
     for j, depth in enumerate(rec.depths):
         ru, sr = rec.r_u[:, j], rec.stress_ratio[:, j]
+        mean = np.array([np.nanmean(ru[(rec.t > t - period) & (rec.t <= t)]) for t in rec.t])
         rows.append({"depth": depth, "ru_max": np.nanmax(ru[shaking]) if shaking.any() else np.nan,
+                     "ru_mean_max": np.nanmax(mean[shaking]) if shaking.any() else np.nan,
                      "sr_min": np.nanmin(sr[shaking]) if shaking.any() else np.nan,
                      "total_err": np.nanmax(np.abs(ru + sr - 1)[shaking]) if shaking.any() else np.nan,
                      "ru_rest": np.nanmax(np.abs(ru[before])) if before.any() else np.nan})
@@ -59,15 +64,16 @@ def goals(rec):
 
 
 def goal_table(records):
-    out = ["| bed | depth [mm] | sigma'_v0 [Pa] | max r_u shaking | min sigma'_v/sigma'_v0 | "
-           "max abs(r_u + ratio - 1) | abs(r_u) at rest |", "|---|---|---|---|---|---|---|"]
+    out = ["| bed | depth [mm] | sigma'_v0 [Pa] | max r_u shaking | max r_u, mean over a period | "
+           "min sigma'_v/sigma'_v0 | max abs(r_u + ratio - 1) | abs(r_u) at rest |",
+           "|---|---|---|---|---|---|---|---|"]
     for rec in records:
         for j, row in enumerate(goals(rec)):
             out.append(f"| {rec.name} (solid {rec.solid_fraction:.3f}) | {row['depth'] * 1e3:.1f} | "
-                       f"{rec.sigma_v0_fluid[j]:.1f} | {row['ru_max']:.3f} | {row['sr_min']:.3f} | "
+                       f"{rec.sigma_v0_fluid[j]:.1f} | {row['ru_max']:.3f} | {row['ru_mean_max']:.3f} | {row['sr_min']:.3f} | "
                        f"{row['total_err']:.3f} | {row['ru_rest']:.4f} |")
         settle = rec.surface[0] - rec.surface[-1]
-        out.append(f"| {rec.name} | surface | settlement {settle * 1e3:.2f} mm by t = {rec.surface_t[-1]:.2f} s | | | | |")
+        out.append(f"| {rec.name} | surface | settlement {settle * 1e3:.2f} mm by t = {rec.surface_t[-1]:.2f} s | | | | | |")
     for rec in records:
         d = rec.drainage
         if d is None:
