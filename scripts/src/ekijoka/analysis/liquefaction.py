@@ -139,7 +139,9 @@ def measure_bed(case, name=None):
     case = Path(case)
     name = name or case.name
     shaking = Shaking.read(case)
-    rho_f = float(FoamFile(case / "constant/transportProperties")["water"]["rho"])
+    transport = FoamFile(case / "constant/transportProperties")
+    rho_f, rho_air = float(transport["water"]["rho"]), float(transport["air"]["rho"])
+    mu = rho_f * float(transport["water"]["nu"])
     g = float(np.linalg.norm(FoamFile(case / "constant/g")["value"]))
     c = float(FoamFile(case / "constant/demProperties")["immersedBoundary"].get("fluidRadiusRatio", 1.0))
     deck = case / "DEM/in.liggghts"
@@ -181,7 +183,6 @@ def measure_bed(case, name=None):
         a, s = a[:n], s[:n]
         pore = (a[:, 1] - a[:, 2] * s[:, 1]) / (1 - a[:, 2])
         series[zname] = (a[:, 0], pore)
-    rho_air = float(FoamFile(case / "constant/transportProperties")["air"]["rho"])
     p_hs = rho_f * g * (level - heights) - rho_air * g * level
 
     steps, centres, counts, values = read_layers(case / "DEM")
@@ -202,7 +203,6 @@ def measure_bed(case, name=None):
         u_e[:, j] = [pore[(tp > ti - window) & (tp <= ti + 1e-12)].mean() - p_hs[j]
                      if ((tp > ti - window) & (tp <= ti + 1e-12)).any() else np.nan for ti in t]
     surface = np.array([bed_surface(f, width) for f in frames])
-    mu = rho_f * float(FoamFile(case / "constant/transportProperties")["water"]["nu"])
     drain = drainage(case, solid_fraction, c, R.mean(), mu, surface0, shaking.frequency, rho_f, g)
     return BedRecord(name, shaking, t, heights, surface0 - heights, u_e, sigma_v, sigma_v0_fluid,
                      sigma_v0_dem, times, surface, solid_fraction, drain, case)
