@@ -113,7 +113,13 @@ Foam::vector Foam::ekijoka::frameAcceleration::value(const scalar t) const
             "tabulate the acceleration up to endTime (a(t) = 0 after the shaking)"
         );
     }
-    // the fvOption's own interpolation, so both codes see one value
+    // At the table's ends return its end rows: interpolateSplineXY, which
+    // the fvOption (tabulated6DoFAcceleration) uses, reads the row before the
+    // first at t == times_.first() (out of bounds: valgrind showed it, and it
+    // crashed a CI run at t = 0). Inside, the fvOption's own interpolation,
+    // so both codes see one value.
+    if (t <= times_.first()) return values_.first();
+    if (t >= times_.last()) return values_.last();
     return interpolateSplineXY(t, times_, values_);
 }
 
