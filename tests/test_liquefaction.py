@@ -116,3 +116,29 @@ def test_shaking_table_follows_the_ramped_sine(tmp_path, foam_env):
     lines = [l for l in proc.stderr.splitlines() if l.startswith("ekijoka: error:")]
     assert proc.returncode == 1 and len(lines) == 1
     assert "shakingProperties: frequency: missing required key; fix:" in lines[0]
+
+
+def test_reconsolidation_recovers_terzaghis_time_constant():
+    """ekijoka liquefaction's reconsolidation fit on Terzaghi's own solution (one-way
+    drainage of a uniform initial excess pressure, the series to 50 terms, sampled at the
+    scene's four piezometer depths every 10 ms): the fitted time constant is Terzaghi's
+    4 H^2 / (pi^2 c_v) to 2 %, though the early samples carry the higher modes."""
+    H, c_v, u0, end = 0.04, 2.4e-3, 150.0, 1.2
+    shaking = Shaking(1.5, 10.0, 10.0, 1.0, 0.2, (1.0, 0.0, 0.0))
+    t = np.arange(0.0, 2.0 + 1e-9, 0.01)
+    heights = np.array([0.032, 0.024, 0.016, 0.008])
+    z = H - heights                                 # depth below the drained surface
+    tt = np.clip(t - end, 0, None)[:, None]
+    u = np.zeros((len(t), len(z)))
+    for m in range(50):
+        M = np.pi * (2 * m + 1) / 2
+        u += 2 * u0 / M * np.sin(M * z / H) * np.exp(-M**2 * c_v * tt / H**2)
+    u[t < end] = u0
+    rec = _liquefaction.BedRecord("loose", shaking, t, heights, z, u, np.zeros_like(u), np.full(4, 200.0),
+                                  np.full(4, 200.0), t, np.zeros_like(t), 0.79,
+                                  drainage={"H": H, "c_v": c_v})
+    r = _liquefaction.reconsolidation(rec)
+    print(r)
+    assert r is not None and r["points"] >= 3
+    assert r["tau"] == pytest.approx(4 * H**2 / (np.pi**2 * c_v), rel=0.02)
+    assert r["ratio"] == pytest.approx(1.0, rel=0.02)

@@ -131,8 +131,9 @@ class BedRecord:
         return self.sigma_v / self.sigma_v0_dem
 
 
-def measure_bed(case, name=None):
-    """Measure a finished (or running) bed of the liquefaction scene."""
+def measure_bed(case, name=None, permeability=None):
+    """Measure a finished (or running) bed of the liquefaction scene; permeability: the
+    bed's measured Darcy permeability [m^2] (else Gebart's estimate)."""
     from foamlib import FoamFile
     from ..readers.dump import read_dump
 
@@ -203,23 +204,63 @@ def measure_bed(case, name=None):
         u_e[:, j] = [pore[(tp > ti - window) & (tp <= ti + 1e-12)].mean() - p_hs[j]
                      if ((tp > ti - window) & (tp <= ti + 1e-12)).any() else np.nan for ti in t]
     surface = np.array([bed_surface(f, width) for f in frames])
-    drain = drainage(case, solid_fraction, c, R.mean(), mu, surface0, shaking.frequency, rho_f, g)
+    drain = drainage(case, solid_fraction, c, R.mean(), mu, surface0, shaking.frequency, rho_f, g,
+                     k=permeability, load_ratio=float(np.mean(sigma_v0_dem / sigma_v0_fluid)))
     return BedRecord(name, shaking, t, heights, surface0 - heights, u_e, sigma_v, sigma_v0_fluid,
                      sigma_v0_dem, times, surface, solid_fraction, drain, case)
 
 
-def drainage(case, solid_fraction, c, radius, mu, height, frequency, rho_f=RHO_W, g=G):
-    """Terzaghi's drainage time of the bed, H^2 / c_v with c_v = k M / mu: M measured on the
-    DEM bed (DEM/modulus.dump, the median over its layers), k estimated by Gebart's
-    hexagonal array at the solid fraction the fluid sees (c^2 times the bed's). None
-    without the modulus test."""
+def drainage(case, solid_fraction, c, radius, mu, height, frequency, rho_f=RHO_W, g=G, k=None,
+             load_ratio=1.0):
+    """Terzaghi's drainage time of the bed, H^2 / c_v with c_v = k M / (s mu): M measured on
+    the DEM bed (DEM/modulus.dump, the median over its layers); k given (measured: `ekijoka
+    bench-permeability --array sample2d`) or else estimated by Gebart's hexagonal array at
+    the solid fraction the fluid sees (c^2 times the bed's); s = load_ratio, LIGGGHTS's
+    stress per pascal of pore pressure (in 2D a sphere carries the load of the disk the
+    fluid sees times their mass ratio), so M / s is the modulus against the pore pressure.
+    None without the modulus test."""
     if not (Path(case) / "DEM/modulus.dump").is_file():
         return None
     _, M = constrained_modulus(case, rho_f, g)
     M = float(np.median(M))
-    k = float(gebart_hexagonal(c**2 * solid_fraction, c * radius))
-    return {"M": M, "k": k, "c_v": k * M / mu, "t_drain": height**2 * mu / (k * M),
-            "ratio": height**2 * mu / (k * M) * frequency}
+    measured = k is not None
+    if not measured:
+        k = float(gebart_hexagonal(c**2 * solid_fraction, c * radius))
+    c_v = k * M / (load_ratio * mu)
+    return {"M": M, "k": k, "k_measured": measured, "load_ratio": load_ratio, "c_v": c_v,
+            "H": height, "t_drain": height**2 / c_v, "ratio": height**2 / c_v * frequency}
+
+
+def reconsolidation(rec, start=0.6, stop=0.15):
+    """The excess pore pressure's decay after the shaking against Terzaghi's. The measured
+    time constant tau: a straight line through log of the bed's mean r_u (sum of u_e over
+    sum of sigma'_v0 at the piezometers) from when it has fallen to `start` of its value
+    at the shaking's end to `stop` of it; one-way drainage (a drained surface over an
+    impermeable floor) leaves the first mode, exp(-pi^2 c_v t / (4 H^2)), so Terzaghi's
+    tau is 4 H^2 / (pi^2 c_v). None without the drainage estimate or a decay to fit."""
+    d = rec.drainage
+    after = rec.t >= rec.shaking.end
+    if d is None or after.sum() < 4:
+        return None
+    ru = np.nansum(rec.u_e[after], axis=1) / rec.sigma_v0_fluid.sum()
+    t = rec.t[after]
+    # from the peak after the shaking (a last swing of the shaking can be below it)
+    k0 = int(np.argmax(ru[: max(1, len(ru) // 4)]))
+    ru0, t, ru = ru[k0], t[k0:], ru[k0:]
+    if not ru0 > 0.05:
+        return None
+    below = np.flatnonzero(ru < stop * ru0)
+    end = below[0] if below.size else len(ru)
+    fit = (np.arange(len(ru)) < end) & (ru <= start * ru0) & (ru > 0)
+    if fit.sum() < 3:
+        return None
+    slope, _ = np.polyfit(t[fit], np.log(ru[fit]), 1)
+    if slope >= 0:
+        return None
+    tau, tau_t = -1 / slope, 4 * d["H"] ** 2 / (np.pi**2 * d["c_v"])
+    return {"ru0": float(ru0), "t0": float(t[0]), "tau": float(tau), "tau_terzaghi": float(tau_t),
+            "ratio": float(tau / tau_t), "window": (float(t[fit][0]), float(t[fit][-1])),
+            "points": int(fit.sum())}
 
 
 def constrained_modulus(case, rho_f=RHO_W, g=G, load=0.1, layer=0.004):

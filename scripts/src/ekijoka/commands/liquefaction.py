@@ -14,6 +14,9 @@ from .._errors import EkijokaError
 def add_parser(sub):
     p = sub.add_parser("liquefaction", help="excess pore pressure, effective stress and r_u of shaken beds")
     p.add_argument("run_dir")
+    p.add_argument("--permeability", nargs="+", default=[], metavar="BED=K",
+                   help="a bed's measured Darcy permeability [m^2] (ekijoka bench-permeability "
+                   "--array sample2d), e.g. loose=1.2e-9; default: Gebart's estimate")
 
 
 def beds(run_dir):
@@ -79,10 +82,21 @@ def goal_table(records):
         if d is None:
             out.append(f"\n{rec.name}: no modulus test (DEM/modulus.dump): drainage time not estimated")
             continue
+        source = ("measured" if d["k_measured"] else
+                  "estimate: Gebart's hexagonal cylinder array at the solid fraction the fluid sees")
         out.append(f"\n{rec.name}: constrained modulus M = {d['M']:.3g} Pa (DEM, 10 % more weight), "
-                   f"permeability k = {d['k']:.3g} m^2 (estimate: Gebart's hexagonal cylinder array at the "
-                   f"solid fraction the fluid sees), c_v = k M / mu = {d['c_v']:.3g} m^2/s, "
+                   f"permeability k = {d['k']:.3g} m^2 ({source}), c_v = k M / (s mu) = {d['c_v']:.3g} m^2/s "
+                   f"(s = {d['load_ratio']:.3f}, DEM stress per pascal of pore pressure), "
                    f"drainage time H^2 / c_v = {d['t_drain']:.3g} s = {d['ratio']:.2g} shaking periods")
+        r = _liquefaction.reconsolidation(rec)
+        if r is None:
+            out.append(f"{rec.name}: reconsolidation: no decay of the excess pressure after the shaking to fit")
+        else:
+            verdict = "within" if 1 / 1.5 <= r["ratio"] <= 1.5 else "outside"
+            out.append(f"{rec.name}: reconsolidation: mean r_u {r['ru0']:.2f} at {r['t0']:.2f} s decays with "
+                       f"tau = {r['tau']:.3g} s (fit over {r['window'][0]:.2f}-{r['window'][1]:.2f} s, "
+                       f"{r['points']} points); Terzaghi (one-way drainage, first mode) 4 H^2 / (pi^2 c_v) = "
+                       f"{r['tau_terzaghi']:.3g} s: ratio {r['ratio']:.2f} ({verdict} the goal's factor 1.5)")
     return "\n".join(out)
 
 
@@ -169,7 +183,20 @@ def plot_frames(records, out, panels=4):
 
 def run(args):
     run_dir = Path(args.run_dir)
-    records = [_liquefaction.measure_bed(b, name=b.name if b != run_dir else None) for b in beds(run_dir)]
+    permeability = {}
+    for item in args.permeability:
+        bed, _, value = item.partition("=")
+        try:
+            permeability[bed] = float(value)
+        except ValueError:
+            raise EkijokaError(f"--permeability {item}: not BED=K; fix: e.g. --permeability loose=1.2e-9") from None
+    found = beds(run_dir)
+    unknown = set(permeability) - {b.name for b in found}
+    if unknown:
+        raise EkijokaError(f"--permeability: no bed {', '.join(sorted(unknown))} in {run_dir}; "
+                           f"fix: one of {', '.join(b.name for b in found)}")
+    records = [_liquefaction.measure_bed(b, name=b.name if b != run_dir else None,
+                                         permeability=permeability.get(b.name)) for b in found]
     write_csv(records, run_dir / "liquefaction.csv")
     table = goal_table(records)
     print(table)
