@@ -13,7 +13,8 @@ What K is:
   sc (3D):              K = F / (6 pi mu a U), a the sphere radius (Zick & Homsy 1982);
   square2d, hex2d (2D): K = k / R^2, k the Darcy permeability (U = k G / nu) and R the
                         radius of the cylinders the fluid sees (fluidRadiusRatio c times
-                        the DEM radius); the solid fraction phi is that of those cylinders.
+                        the DEM radius); the solid fraction phi is that of those cylinders;
+  sample2d (2D):        K = k / R^2 as for square2d, R the mean of the disks' radii c R_i.
 
 A particle whose forcing band or probes reach a cyclic patch is forced and loaded through
 its periodic images (ib/periodicLattice); UnitCell.boundary_clearance says by how many
@@ -27,6 +28,15 @@ and lets them come to rest; the positions are dumped and the coupled run holds t
 spheres still as it holds the unit cells' (no integrator). No two centres closer than
 d. K as for sc (F/(3 pi mu d U), the total force per sphere), against van der Hoef et al.
 and Hill, Koch & Ladd; at Re_p = U d / nu of 1 and above (--re), against Ergun.
+
+A bed's sample (read_bed_sample, BedSample.cell): a window of a deposited 2D bed of the
+liquefaction scene (BEDDIR/DEM/positions.dump, its grains at a time of the coupled run;
+fluidRadiusRatio from BEDDIR/constant/demProperties), the grains whose centres lie in it,
+each with its own radius (UnitCell.radii), rotated so that the driven x is the bed's
+vertical, made periodic: at the seams a grain overlapping an image gives way (SEAMS), so
+the solid fraction as built is below the bed's own in the window (BedSample.phi_bed). Its
+mesh is the bed's (h from BEDDIR/system/blockMeshDict) or finer; no reference, Gebart's
+hexagonal and square estimates at the solid fraction as built beside it.
 
 References (published numbers, with their citations):
   Zick, A. A. & Homsy, G. M. 1982, J. Fluid Mech. 115:13, Table 2 (simple cubic);
@@ -52,7 +62,7 @@ from .._errors import EkijokaError
 from ..readers.foam import read_internal_field, time_dirs
 from ..readers.particles import read_particles
 
-ARRAYS = ("sc", "fcc", "random", "square2d", "hex2d")
+ARRAYS = ("sc", "fcc", "random", "square2d", "hex2d", "sample2d")
 THREE_D = ("sc", "fcc", "random")
 
 # Zick & Homsy (1982), J. Fluid Mech. 115:13, Table 2: simple-cubic array of spheres in
@@ -207,6 +217,8 @@ def reference(array, phi, re=0.0):
         return k, "Zick-Homsy 1982 Table 2" + ("" if exact else " (interpolated)")
     if array in ("square2d", "hex2d"):
         return cylinder_reference(phi, array)
+    if array == "sample2d":     # a random 2D packing: no reference, the nearer regular array's estimate
+        return gebart(phi, "hex2d"), "Gebart 1992 hexagonal (an estimate)"
     if array == "random":
         if re >= RE_STOKES:
             return ergun(phi, re), "Ergun 1952"
@@ -230,6 +242,9 @@ class UnitCell:
     radius_ratio: float = 1.0   # fluidRadiusRatio (2D)
     u_bar: float = U_BAR        # the superficial velocity prescribed [m/s]
     seed: int = 0               # random: the pour's seed (0: not poured yet)
+    # per-particle radii the fluid sees [m] (a bed's sample; radius is then their mean);
+    # None: every particle has `radius`
+    radii: np.ndarray = field(default=None, repr=False)
 
     @property
     def re(self):
@@ -259,6 +274,8 @@ class UnitCell:
     def solid_fraction(self):
         """From the geometry as built (the lengths are rounded to whole cells only in the
         cells' count, not in the cell)."""
+        if self.radii is not None:
+            return float(np.sum(np.pi * self.radii ** 2)) / self.volume
         n = len(self.centres)
         if self.dims == 2:
             return n * math.pi * self.radius ** 2 / self.volume
@@ -267,11 +284,12 @@ class UnitCell:
     def dem_misfit(self):
         """Why LIGGGHTS's spheres (radius R / c) do not fit the cell, or "": the
         coupling refuses a particle wider than the mesh."""
-        d_dem = 2 * self.radius / self.radius_ratio
+        r = self.radius if self.radii is None else float(self.radii.max())
+        d_dem = 2 * r / self.radius_ratio
         width = min(self.lengths[:self.dims])
         if d_dem <= width * (1 + 1e-12):
             return ""
-        c_min = 2 * self.radius / width
+        c_min = 2 * r / width
         return (f"the DEM sphere (d = 2R/c = {d_dem:.4g} m at fluidRadiusRatio {self.radius_ratio:g}) is wider "
                 f"than the cell ({width:.4g} m); --fluid-radius-ratio above {c_min:.3f} fits")
 
@@ -283,6 +301,9 @@ class UnitCell:
         lo = np.zeros(3)
         hi = np.array(self.lengths)
         axes = range(self.dims)
+        if self.radii is not None:
+            gaps = [min(min(c[i] - lo[i], hi[i] - c[i]) for i in axes) - r for c, r in zip(self.centres, self.radii)]
+            return min(gaps) / self.h - probe
         gaps = [min(c[i] - lo[i], hi[i] - c[i]) for c in self.centres for i in axes]
         return (min(gaps) - self.radius) / self.h - probe
 
@@ -304,6 +325,8 @@ def unit_cell(array, phi, res, radius_ratio=None, re=None, spheres=RANDOM_SPHERE
 def _unit_cell(array, phi, res, radius_ratio, spheres):
     if array not in ARRAYS:
         raise EkijokaError(f"--array {array}: unknown; valid: {', '.join(ARRAYS)}")
+    if array == "sample2d":
+        raise EkijokaError("--array sample2d: cut from a bed (read_bed_sample), not made by unit_cell")
     if res <= 0:
         raise EkijokaError(f"--res {res}: must be positive")
     a = D / 2
@@ -442,9 +465,13 @@ drive {{ type meanVelocityForce; selectionMode all; fields (U); Ubar ({cell.u_ba
               f'deck "DEM/in.liggghts";\ncouplingInterval 1;\nimmersedBoundary {{ {ib} }}\n'
               # the speed guard's default comes from gravity (none here): 100 U
               f"guards {{ maxVelocity {100 * cell.u_bar!r}; }}\n")
-    dem_d = 2 * cell.radius / cell.radius_ratio
+    dem_d = 2 * (cell.radius if cell.radii is None else float(cell.radii.max())) / cell.radius_ratio
     atoms = "".join(f"create_atoms 1 single {float(x)!r} {float(y)!r} {float(z)!r} units box\n"
                     for x, y, z in cell.centres)
+    sizes = f"set group all diameter {dem_d!r} density 2500\n"
+    if cell.radii is not None:      # create_atoms single numbers the atoms 1, 2, ... in order
+        sizes = "".join(f"set atom {i + 1} diameter {2 * float(r) / cell.radius_ratio!r} density 2500\n"
+                        for i, r in enumerate(cell.radii))
     # the particles are held still (no integrator) and touch nothing; soft contacts keep
     # the DEM step guard quiet. A later stage restarts from the last stage's state.
     if len(cell.centres) == 0:
@@ -477,8 +504,7 @@ pair_style gran model hooke/stiffness tangential history absolute_damping on
 pair_coeff * *
 timestep {dem_step(cell)!r}
 if "${{restart}} == 1" then "jump SELF made"
-{atoms}set group all diameter {dem_d!r} density 2500
-label made
+{atoms}{sizes}label made
 fix cfd all couple/cfd couple_every 1 mpi
 fix cfd2 all couple/cfd/force transfer_density yes
 """
@@ -602,6 +628,161 @@ def pour_random_bed(cell: UnitCell, root, env, seed=RANDOM_SEED) -> UnitCell:
         raise EkijokaError(f"{dump}: two spheres overlap by {-100 * gap:.2f} % of d after the pour; "
                            f"raise POUR_REST_STEPS in bench/permeability.py")
     return replace(cell, centres=centres, seed=seed)
+
+
+# --- a window of a deposited 2D bed (the liquefaction scene) ----------------------------
+
+SAMPLE_WINDOW = (0.08, 0.12, 0.008, 0.032)     # x0 x1 y0 y1 [m]: the bed's middle, off walls, floor, surface
+SAMPLE_MIN_GRAINS = 10
+# The coupling refuses DEM spheres that overlap by more than 1 % of d at the start
+# (demCouplingChecks.C); a deposited bed's touch by up to about 2 %. The spheres are
+# held and only the fluid's disks matter: they are shrunk by this factor and the cell's
+# fluidRadiusRatio raised by its inverse, so the fluid sees the bed's disks exactly.
+SAMPLE_DEM_SHRINK = 0.95
+# How a seam's grain gives way (read_bed_sample). On the liquefaction beds (2026-12-23, d/h
+# 2.8) "disks" is the one whose k hardly depends on the window: loose 3.6-3.8e-8 m^2 from
+# 40 to 120 mm wide, "contact" 4.0-4.6e-8 at 40 mm falling to 3.8e-8 at 120 (its seams
+# looser than the bed: a channel along the flow)
+SEAMS = ("disks", "contact")
+
+
+@dataclass
+class BedSample:
+    """A window cut from a 2D bed and made periodic, rotated (x <-> y) so that the cell's
+    driven x is the bed's vertical (the scene drains vertically)."""
+
+    source: str             # the bed, frame and window
+    centres: np.ndarray     # in the cell [m] (x = y_bed - y0, y = x_bed - x0)
+    radii: np.ndarray       # the radii the fluid sees, c R [m]
+    lengths: tuple          # (Lx, Ly) [m]
+    c: float                # the bed's fluidRadiusRatio
+    h_bed: float            # the bed's cell size [m]
+    phi_bed: float          # the fluid's solid fraction of the bed in the window (disks cut at its edges)
+    dropped: int            # grains left out at the seams
+
+    def cell(self, res=None) -> UnitCell:
+        """The periodic cell at d/h = res of the mean disk the fluid sees (default: the
+        bed's own mesh)."""
+        r_mean = float(self.radii.mean())
+        if res is not None and res <= 0:
+            raise EkijokaError(f"--res {res}: must be positive")
+        h = self.h_bed if res is None else 2 * r_mean / res
+        cells = tuple(max(2, round(length / h)) for length in self.lengths)
+        h = math.sqrt(self.lengths[0] * self.lengths[1] / (cells[0] * cells[1]))
+        c = self.c / SAMPLE_DEM_SHRINK
+        # thicker than the widest DEM sphere (LIGGGHTS's periodic z: no sphere touches its image)
+        thickness = max(h, 1.5 * 2 * float(self.radii.max()) / c)
+        centres = np.column_stack([self.centres, np.full(len(self.centres), thickness / 2)])
+        cell = UnitCell("sample2d", 0.0, 2 * r_mean / h if res is None else res, (*self.lengths, thickness),
+                        (*cells, 1), centres, radius=r_mean, radius_ratio=c, radii=self.radii)
+        cell.phi = cell.solid_fraction()
+        return cell
+
+
+def _bed_mesh_h(beddir):
+    """The bed's cell size [m] from its blockMeshDict (one uniform block)."""
+    from foamlib import FoamFile
+
+    path = Path(beddir) / "system/blockMeshDict"
+    try:
+        mesh = FoamFile(path)
+        scale = float(mesh.get("scale", 1.0))
+        x = np.asarray(mesh["vertices"], dtype=float)[:, 0]
+        nx = int(next(b for b in mesh["blocks"] if isinstance(b, (list, np.ndarray)) and len(b) == 3)[0])
+    except (FileNotFoundError, KeyError, StopIteration, TypeError, ValueError) as err:
+        raise EkijokaError(f"{path}: no uniform block to read the bed's cell size from ({err}); "
+                           "fix: --res D_OVER_H") from None
+    return scale * (x.max() - x.min()) / nx
+
+
+def _area_in_window(xc, yc, r, window, step=1e-5):
+    """Area of the disks inside the window [m^2], on a grid of `step` (a disk cut by an edge
+    counts its part inside; overlaps of disks counted once)."""
+    x0, x1, y0, y1 = window
+    nx, ny = round((x1 - x0) / step), round((y1 - y0) / step)
+    covered = np.zeros((ny, nx), dtype=bool)
+    gx, gy = x0 + (np.arange(nx) + 0.5) * step, y0 + (np.arange(ny) + 0.5) * step
+    for x, y, rr in zip(xc, yc, r):
+        i = slice(*np.searchsorted(gx, [x - rr, x + rr]))
+        j = slice(*np.searchsorted(gy, [y - rr, y + rr]))
+        covered[j, i] |= (gx[None, i] - x) ** 2 + (gy[j, None] - y) ** 2 <= rr ** 2
+    return covered.sum() * step ** 2
+
+
+def read_bed_sample(beddir, window=SAMPLE_WINDOW, time=0.0, seams="disks") -> BedSample:
+    """The window (x0, x1, y0, y1) [m] of the 2D bed in beddir at `time` [s] of its coupled
+    run (the frame of DEM/positions.dump at or before it), made a periodic cell: the grains
+    whose centres lie in the window, rotated so that the bed's vertical is the cell's x. A
+    seam joins parts of the bed that never touched, and a grain there may overlap an image
+    of one across it; the grain nearer the seam is left out when (seams) "disks": the disks
+    the fluid sees overlap (some seam throats narrower than the bed's), "contact": its DEM
+    sphere overlaps the image's by more than the bed's tightest contact in the window (the
+    seams no tighter than the bed, but twice as many grains left out). The seams' other
+    gaps are mostly looser than the bed's: the solid fraction as built is then below the
+    bed's in the window (phi_bed), the more so with "contact"."""
+    from foamlib import FoamFile
+    from ..analysis.liquefaction import _deck_value, bed_surface
+    from ..readers.dump import iter_dump
+
+    if seams not in SEAMS:
+        raise EkijokaError(f"--seams {seams}: unknown; valid: {', '.join(SEAMS)}")
+    bed = Path(beddir)
+    dump = bed / "DEM/positions.dump"
+    if not dump.is_file():
+        raise EkijokaError(f"--sample {beddir}: no {dump}; fix: a bed folder of the liquefaction scene whose "
+                           "coupled run has started (e.g. results/liquefaction/loose)")
+    try:
+        c = float(FoamFile(bed / "constant/demProperties")["immersedBoundary"]["fluidRadiusRatio"])
+        dt = float(_deck_value(bed / "DEM/in.liggghts", "timestep")[0])
+    except (FileNotFoundError, KeyError, TypeError, IndexError) as err:
+        raise EkijokaError(f"--sample {beddir}: no fluidRadiusRatio in constant/demProperties or timestep in "
+                           f"DEM/in.liggghts ({err}); fix: a bed folder of the liquefaction scene") from None
+    if c / SAMPLE_DEM_SHRINK > 1:
+        raise EkijokaError(f"{bed}/constant/demProperties: fluidRadiusRatio {c:g} above {SAMPLE_DEM_SHRINK}: "
+                           "the held spheres cannot be shrunk off their contacts (SAMPLE_DEM_SHRINK)")
+    frame = None
+    for f in iter_dump(dump, ("id", "x", "y", "radius")):
+        if frame is not None and f.step * dt > time + 1e-9:
+            break
+        frame = f
+    if frame is None:
+        raise EkijokaError(f"--sample {beddir}: {dump} holds no whole frame yet; fix: wait for the run's first output")
+    x0, x1, y0, y1 = window
+    surface = bed_surface(frame, frame.hi[0] - frame.lo[0])
+    if not (frame.lo[0] <= x0 < x1 <= frame.hi[0] and 0 <= y0 < y1 <= surface):
+        raise EkijokaError(f"--window {x0:g} {x1:g} {y0:g} {y1:g}: outside the bed (x in [{frame.lo[0]:g}, "
+                           f"{frame.hi[0]:g}] m, y in [0, {surface:.4g}] m, the surface); fix: a window inside it")
+    x, y, R = frame["x"], frame["y"], frame["radius"]
+    phi_bed = _area_in_window(x, y, c * R, window) / ((x1 - x0) * (y1 - y0))
+    inside = (x >= x0) & (x < x1) & (y >= y0) & (y < y1)
+    # rotated: the cell's x is the bed's height
+    centres, R = np.column_stack([y[inside] - y0, x[inside] - x0]), R[inside]
+    lengths = np.array([y1 - y0, x1 - x0])
+    delta = centres[:, None, :] - centres[None, :, :]
+    overlap = R[:, None] + R[None, :] - np.linalg.norm(delta, axis=2)
+    np.fill_diagonal(overlap, -np.inf)
+    limit = max(0.0, float(overlap.max(initial=0.0)))         # the bed's tightest contact here
+    delta -= lengths * np.round(delta / lengths)                # the nearest images
+    overlap = R[:, None] + R[None, :] - np.linalg.norm(delta, axis=2)
+    np.fill_diagonal(overlap, -np.inf)
+    if seams == "disks":        # the overlap of the fluid's disks, c R_i + c R_j - distance
+        overlap -= (1 - c) * (R[:, None] + R[None, :])
+        limit = 0.0
+    # the grains nearest the window's middle first: a seam's grain gives way
+    order = np.argsort(np.max(np.abs(centres - lengths / 2) / lengths, axis=1))
+    keep = []
+    for i in order:
+        if all(overlap[i, j] <= limit * (1 + 1e-9) for j in keep):
+            keep.append(i)
+    keep = np.sort(keep)
+    dropped = int(inside.sum()) - len(keep)
+    if len(keep) < SAMPLE_MIN_GRAINS:
+        raise EkijokaError(f"--window {x0:g} {x1:g} {y0:g} {y1:g}: {len(keep)} grains in it, at least "
+                           f"{SAMPLE_MIN_GRAINS} wanted; fix: a larger window")
+    source = (f"{bed} t {frame.step * dt:g} s, window x {x0:g}-{x1:g} m y {y0:g}-{y1:g} m "
+              f"(driven along the bed's y), {len(keep)} grains, {dropped} dropped at the seams ({seams})")
+    return BedSample(source, centres[keep], c * R[keep], tuple(float(v) for v in lengths), c, _bed_mesh_h(bed),
+                     float(phi_bed), dropped)
 
 
 # --- run and measure -------------------------------------------------------------------
@@ -731,8 +912,11 @@ def run_case(cell: UnitCell, root, env, nprocs=1, timeout=None) -> PermeabilityR
     if cell.dims == 2:
         # the IB sends LIGGGHTS the disk's load times the sphere/disk mass ratio
         # 4 R_dem / (3 t c^2) (loadModel.C): undo it, and per unit length
-        r_dem = cell.radius / cell.radius_ratio
-        ib_force *= 3 * cell.radius_ratio ** 2 / (4 * r_dem)
+        if cell.radii is None:
+            r_dem = cell.radius / cell.radius_ratio
+            ib_force *= 3 * cell.radius_ratio ** 2 / (4 * r_dem)
+        else:       # each particle its own DEM radius (the csv's radius column)
+            ib_force = float(np.sum(ib["fx"][rows] * 3 * cell.radius_ratio ** 2 / (4 * ib["radius"][rows])))
     steady = _settled(history[:-1])
     gradient = float(np.mean(history[-WINDOW:]))
     return PermeabilityResult(cell, gradient, superficial, ib_force, steps, bool(steady), wall,
