@@ -231,6 +231,24 @@ def drainage(case, solid_fraction, c, radius, mu, height, frequency, rho_f=RHO_W
             "H": height, "t_drain": height**2 / c_v, "ratio": height**2 / c_v * frequency}
 
 
+def measured_permeability(case):
+    """The bed's Darcy permeability [m^2] measured at its own mesh by `ekijoka
+    bench-permeability case/permeability --array sample2d --sample case` (the case's
+    Allrun runs it), or None when that was not run."""
+    import csv
+
+    path = Path(case) / "permeability/permeability.csv"
+    if not path.is_file():
+        return None
+    with open(path) as f:
+        rows = [r for r in csv.DictReader(line for line in f if not line.startswith("#"))
+                if r["array"] == "sample2d" and r["darcy_k"]]
+    if not rows:
+        return None
+    # the coarsest row: the mesh of the coupled run (finer ones are for convergence)
+    return float(min(rows, key=lambda r: float(r["d_over_h"]))["darcy_k"])
+
+
 def reconsolidation(rec, start=0.6, stop=0.15):
     """The excess pore pressure's decay after the shaking against Terzaghi's. The measured
     time constant tau: a straight line through log of the bed's mean r_u (sum of u_e over

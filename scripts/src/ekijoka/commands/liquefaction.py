@@ -2,7 +2,11 @@
 itself when it is one bed): RUN/liquefaction.csv (bed, time, depth, u_excess,
 sigma_v_eff, r_u, ...), the goal table (printed, and RUN/liquefaction.md) and plots/:
 liquefaction_ru.png (r_u and sigma'_v / sigma'_v0 against time at each depth, with the
-shaking), liquefaction_settlement.png, liquefaction_frames.png."""
+shaking), liquefaction_settlement.png, liquefaction_frames.png. The goal table ends with
+each bed's drainage: Terzaghi's c_v = k M / (s mu) from the constrained modulus measured
+on the DEM bed and the permeability measured on it (BED/permeability/, else Gebart's
+estimate), and the time constant of the excess pressure's decay after the shaking
+against Terzaghi's one-way drainage."""
 from pathlib import Path
 
 import numpy as np
@@ -15,8 +19,8 @@ def add_parser(sub):
     p = sub.add_parser("liquefaction", help="excess pore pressure, effective stress and r_u of shaken beds")
     p.add_argument("run_dir")
     p.add_argument("--permeability", nargs="+", default=[], metavar="BED=K",
-                   help="a bed's measured Darcy permeability [m^2] (ekijoka bench-permeability "
-                   "--array sample2d), e.g. loose=1.2e-9; default: Gebart's estimate")
+                   help="a bed's Darcy permeability [m^2], e.g. loose=3.7e-8; default: BED/permeability/"
+                   "permeability.csv (ekijoka bench-permeability --array sample2d), else Gebart's estimate")
 
 
 def beds(run_dir):
@@ -195,8 +199,10 @@ def run(args):
     if unknown:
         raise EkijokaError(f"--permeability: no bed {', '.join(sorted(unknown))} in {run_dir}; "
                            f"fix: one of {', '.join(b.name for b in found)}")
-    records = [_liquefaction.measure_bed(b, name=b.name if b != run_dir else None,
-                                         permeability=permeability.get(b.name)) for b in found]
+    records = []
+    for b in found:
+        k = permeability.get(b.name, _liquefaction.measured_permeability(b))
+        records.append(_liquefaction.measure_bed(b, name=b.name if b != run_dir else None, permeability=k))
     write_csv(records, run_dir / "liquefaction.csv")
     table = goal_table(records)
     print(table)
