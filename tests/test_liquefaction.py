@@ -19,27 +19,29 @@ PIEZOMETERS = (0.004, 0.008, 0.012, 0.016)     # on the deck's 4 mm stress layer
 
 
 def small_bed(root, env, *, bed="loose", end_time=0.06, shaking=None, nu=None, kn=None, delta_t=None,
-              nprocs=1):
+              nprocs=1, width=WIDTH, height=HEIGHT, grains=GRAINS, level=LEVEL, cell=0.0005,
+              piezometers=PIEZOMETERS):
     """The scene's bed folder, narrowed: blockMesh, setFields and topoSet dictionaries
-    rewritten for WIDTH x HEIGHT, bedProperties' grains and box; then Allrun.bed."""
+    rewritten for width x height (cells of `cell`), bedProperties' grains and box, the
+    water table at `level`; then Allrun.bed."""
     case = clone_case("liquefaction", root / "scene")
     run = case / bed
     run.mkdir()
     for part in ("0.orig", "constant", "system", "DEM"):
         subprocess.run(["cp", "-r", str(case / part), str(run)], check=True)
-    w, h = WIDTH * 1e3, HEIGHT * 1e3
+    w, h = width * 1e3, height * 1e3
     bmd = run / "system/blockMeshDict"
     text = bmd.read_text()
     text = re.sub(r"vertices\s*\(.*?\);", f"vertices ((0 0 0) ({w} 0 0) ({w} {h} 0) (0 {h} 0) "
                   f"(0 0 2.5) ({w} 0 2.5) ({w} {h} 2.5) (0 {h} 2.5));", text, flags=re.S)
-    text = re.sub(r"\(400 110 1\)", f"({round(w / 0.5)} {round(h / 0.5)} 1)", text)
+    text = re.sub(r"\(400 110 1\)", f"({round(w / cell / 1e3)} {round(h / cell / 1e3)} 1)", text)
     bmd.write_text(text)
     sfd = run / "system/setFieldsDict"
-    sfd.write_text(sfd.read_text().replace("(1 0.045 1)", f"(1 {LEVEL} 1)"))
+    sfd.write_text(sfd.read_text().replace("(1 0.045 1)", f"(1 {level} 1)"))
     zones = "\n".join(
         f"    {{ name piezo{k + 1}; type cellZoneSet; action new; source boxToCell; "
-        f"box ({WIDTH / 2 - 0.006} {y - 0.002} -1) ({WIDTH / 2 + 0.006} {y + 0.002} 1); }}"
-        for k, y in enumerate(PIEZOMETERS))
+        f"box ({width / 2 - 0.006} {y - 0.002} -1) ({width / 2 + 0.006} {y + 0.002} 1); }}"
+        for k, y in enumerate(piezometers))
     tsd = run / "system/topoSetDict"
     tsd.write_text(re.sub(r"actions\s*\(.*\);", "actions\n(\n" + zones + "\n);", tsd.read_text(), flags=re.S))
     cd = run / "system/controlDict"
@@ -50,7 +52,7 @@ def small_bed(root, env, *, bed="loose", end_time=0.06, shaking=None, nu=None, k
     cd.write_text(text)
     bp = run / "constant/bedProperties"
     text = bp.read_text()
-    for key, value in (("grains", GRAINS), ("width", WIDTH), ("height", HEIGHT)):
+    for key, value in (("grains", grains), ("width", width), ("height", height)):
         text = re.sub(rf"^{key}\s+[^;]*;", f"{key} {value};", text, flags=re.M)
     bp.write_text(text)
     sp = run / "constant/shakingProperties"
@@ -91,6 +93,32 @@ def test_saturated_bed_at_rest_stays_hydrostatic(tmp_path, foam_env):
     assert np.abs(rec.stress_ratio[later] - 1).max() < 0.15
     # the bed did not creep: its surface moved less than 1 % of a grain
     assert abs(rec.surface[-1] - rec.surface[0]) < 2e-5
+
+
+def test_shaken_loose_bed_raises_r_u_above_0_8(tmp_path, foam_env):
+    """Half the scene (100 mm, 1,000 grains, the scene's height, mesh and pore fluid), the
+    loose bed shaken harder and briefly (A = 2.5 m/s^2, 4 cycles from 0.05 s, run to
+    0.42 s): in the upper half of the bed r_u rises above 0.8 (peaks measured 0.90 and
+    0.96; averaged over a shaking period above 0.75, measured 0.81 and 0.85) and the
+    contacts lose what the water takes: r_u + sigma'_v/sigma'_v0 stays within 0.15 of 1
+    there over the last cycle (measured 1.01 and 1.00); deeper, r_u still peaks above 0.7
+    (measured 0.82 and 0.86)."""
+    from ekijoka.commands.liquefaction import goals
+
+    run = small_bed(tmp_path, foam_env, end_time=0.42, width=0.1, height=0.055, grains=1000, level=0.045,
+                    piezometers=(0.008, 0.016, 0.024, 0.032), delta_t=9.375e-05,
+                    shaking={"start": 0.05, "cycles": 4, "rampCycles": 1, "amplitude": 2.5})
+    rec = _liquefaction.measure_bed(run, "loose")
+    rows = goals(rec)
+    print([(round(r["depth"], 4), round(r["ru_max"], 3), round(r["ru_mean_max"], 3)) for r in rows])
+    upper = rec.depths < 0.02
+    assert upper.sum() == 2
+    assert all(r["ru_max"] > 0.8 and r["ru_mean_max"] > 0.75 for r, u in zip(rows, upper) if u)
+    assert all(r["ru_max"] > 0.7 for r in rows)
+    last = rec.t > 0.32
+    total = rec.r_u[last][:, upper] + rec.stress_ratio[last][:, upper]
+    print("r_u + sigma'/sigma'_v0 over the last cycle, upper half:", np.nanmean(total, axis=0))
+    assert np.abs(np.nanmean(total, axis=0) - 1).max() < 0.15
 
 
 def test_shaking_table_follows_the_ramped_sine(tmp_path, foam_env):

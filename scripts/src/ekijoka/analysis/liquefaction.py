@@ -278,7 +278,7 @@ def reconsolidation(rec, start=0.6, stop=0.15):
     tau, tau_t = -1 / slope, 4 * d["H"] ** 2 / (np.pi**2 * d["c_v"])
     return {"ru0": float(ru0), "t0": float(t[0]), "tau": float(tau), "tau_terzaghi": float(tau_t),
             "ratio": float(tau / tau_t), "window": (float(t[fit][0]), float(t[fit][-1])),
-            "points": int(fit.sum())}
+            "points": int(fit.sum()), "t": t, "ru": ru}
 
 
 def constrained_modulus(case, rho_f=RHO_W, g=G, load=0.1, layer=0.004):

@@ -2,11 +2,12 @@
 itself when it is one bed): RUN/liquefaction.csv (bed, time, depth, u_excess,
 sigma_v_eff, r_u, ...), the goal table (printed, and RUN/liquefaction.md) and plots/:
 liquefaction_ru.png (r_u and sigma'_v / sigma'_v0 against time at each depth, with the
-shaking), liquefaction_settlement.png, liquefaction_frames.png. The goal table ends with
-each bed's drainage: Terzaghi's c_v = k M / (s mu) from the constrained modulus measured
-on the DEM bed and the permeability measured on it (BED/permeability/, else Gebart's
-estimate), and the time constant of the excess pressure's decay after the shaking
-against Terzaghi's one-way drainage."""
+shaking), liquefaction_settlement.png, liquefaction_reconsolidation.png and
+liquefaction_frames.png. The goal table ends with each bed's drainage: Terzaghi's
+c_v = k M / (s mu) from the constrained modulus measured on the DEM bed and the
+permeability measured on it (BED/permeability/, else Gebart's estimate), and the time
+constant of the excess pressure's decay after the shaking against Terzaghi's one-way
+drainage."""
 from pathlib import Path
 
 import numpy as np
@@ -139,6 +140,32 @@ def plot_settlement(records, out):
     plt.close(fig)
 
 
+def plot_reconsolidation(records, out):
+    """The bed's mean r_u after the shaking (log scale) with the fitted decay and
+    Terzaghi's first mode through the fit's first point."""
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for rec in records:
+        r = _liquefaction.reconsolidation(rec)
+        if r is None:
+            continue
+        line, = ax.semilogy(r["t"], np.clip(r["ru"], 1e-3, None), "o", ms=3, label=f"{rec.name}: mean r_u")
+        t0, t1 = r["window"]
+        ts = np.linspace(r["t"][0], r["t"][-1], 100)
+        ru_w = np.interp(t0, r["t"], r["ru"])
+        ax.semilogy(ts, ru_w * np.exp(-(ts - t0) / r["tau"]), color=line.get_color(),
+                    label=f"{rec.name}: fit, tau {r['tau']:.3f} s")
+        ax.semilogy(ts, ru_w * np.exp(-(ts - t0) / r["tau_terzaghi"]), "--", color=line.get_color(),
+                    label=f"{rec.name}: Terzaghi, tau {r['tau_terzaghi']:.3f} s")
+    ax.set(xlabel="time [s]", ylabel="mean r_u at the piezometers", ylim=(1e-2, 1.5),
+           title="after the shaking: the excess pressure drains")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
 def plot_frames(records, out, panels=4):
     """The grains of each bed at `panels` times (before, during, after the shaking),
     coloured by each grain's vertical contact stress over sigma'_v0 at its height (the
@@ -211,5 +238,6 @@ def run(args):
     plots.mkdir(exist_ok=True)
     plot_ru(records, plots / "liquefaction_ru.png")
     plot_settlement(records, plots / "liquefaction_settlement.png")
+    plot_reconsolidation(records, plots / "liquefaction_reconsolidation.png")
     plot_frames(records, plots / "liquefaction_frames.png")
     print(f"ekijoka: {run_dir / 'liquefaction.csv'}, {run_dir / 'liquefaction.md'}, {plots}/liquefaction_*.png")
