@@ -81,6 +81,28 @@ def bed_surface(frame, width, columns=20):
     return float(np.mean(tops))
 
 
+# contacts from the dump's positions: an overlap above half the dump's resolution
+# (6 significant digits: 1 um across a 0.2 m box)
+OVERLAP_TOL = 5e-7
+
+
+def coordination(frame, width, surface):
+    """The mean number of contacts per grain in the bed's core (the middle half of the
+    width, from 10 % to 75 % of the surface's height: away from the walls, the floor and
+    the loose top), a measure of the skeleton's stiffness: a linear-spring skeleton's
+    moduli grow with it (effective-medium theory), and frictional disks below 3 contacts
+    per grain have no rigid skeleton (isostatic limit). From LIGGGHTS's per-grain contact
+    count when the dump has it (c_contacts), else from the overlaps of the positions."""
+    x, y = frame["x"], frame["y"]
+    core = (x > 0.25 * width) & (x < 0.75 * width) & (y > 0.1 * surface) & (y < 0.75 * surface)
+    if "c_contacts" in frame.columns:
+        return float(frame["c_contacts"][core].mean())
+    r = frame["radius"]
+    gap = np.hypot(x[core, None] - x[None, :], y[core, None] - y[None, :]) - (r[core, None] + r[None, :])
+    touching = (gap < -OVERLAP_TOL).sum(axis=1) - 1       # less the grain itself
+    return float(touching.mean())
+
+
 def _deck_value(deck, command):
     for line in Path(deck).read_text().splitlines():
         w = line.split("#")[0].split()
@@ -121,6 +143,7 @@ class BedRecord:
     solid_fraction: float       # area fraction of the bed at the start (2D)
     drainage: dict = None       # M, the permeability estimate, c_v, t_drain (see drainage())
     path: Path = None           # the bed's folder
+    contacts: np.ndarray = None  # mean contacts per grain in the core, at surface_t
 
     @property
     def r_u(self):
@@ -204,10 +227,11 @@ def measure_bed(case, name=None, permeability=None):
         u_e[:, j] = [pore[(tp > ti - window) & (tp <= ti + 1e-12)].mean() - p_hs[j]
                      if ((tp > ti - window) & (tp <= ti + 1e-12)).any() else np.nan for ti in t]
     surface = np.array([bed_surface(f, width) for f in frames])
+    contacts = np.array([coordination(f, width, surface0) for f in frames])
     drain = drainage(case, solid_fraction, c, R.mean(), mu, surface0, shaking.frequency, rho_f, g,
                      k=permeability, load_ratio=float(np.mean(sigma_v0_dem / sigma_v0_fluid)))
     return BedRecord(name, shaking, t, heights, surface0 - heights, u_e, sigma_v, sigma_v0_fluid,
-                     sigma_v0_dem, times, surface, solid_fraction, drain, case)
+                     sigma_v0_dem, times, surface, solid_fraction, drain, case, contacts)
 
 
 def drainage(case, solid_fraction, c, radius, mu, height, frequency, rho_f=RHO_W, g=G, k=None,

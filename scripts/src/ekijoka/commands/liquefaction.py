@@ -93,6 +93,15 @@ def goal_table(records):
                    f"permeability k = {d['k']:.3g} m^2 ({source}), c_v = k M / (s mu) = {d['c_v']:.3g} m^2/s "
                    f"(s = {d['load_ratio']:.3f}, DEM stress per pascal of pore pressure), "
                    f"drainage time H^2 / c_v = {d['t_drain']:.3g} s = {d['ratio']:.2g} shaking periods")
+        if rec.contacts is not None:
+            sh = rec.shaking
+            z = rec.contacts
+            before = z[rec.surface_t <= sh.start][-1]
+            during = (rec.surface_t > sh.start) & (rec.surface_t <= sh.end)
+            low = int(np.argmin(np.where(during, z, np.inf)))
+            out.append(f"{rec.name}: stiffness: contacts per grain in the core {before:.2f} before the shaking, "
+                       f"{z[low]:.2f} at its lowest ({rec.surface_t[low]:.2f} s; a frictional 2D skeleton is "
+                       f"rigid above 3), {z[-1]:.2f} at {rec.surface_t[-1]:.2f} s ({z[-1] / before:.2f} of before)")
         r = _liquefaction.reconsolidation(rec)
         if r is None:
             out.append(f"{rec.name}: reconsolidation: no decay of the excess pressure after the shaking to fit")
@@ -128,13 +137,19 @@ def plot_ru(records, out):
 def plot_settlement(records, out):
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(7, 4))
+    fig, (ax, az) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
     for rec in records:
         ax.plot(rec.surface_t, (rec.surface[0] - rec.surface) * 1e3, label=rec.name)
+        if rec.contacts is not None:
+            az.plot(rec.surface_t, rec.contacts, label=rec.name)
     s = records[0].shaking
-    ax.axvspan(s.start, s.end, color="0.9", label="shaking")
-    ax.set(xlabel="time [s]", ylabel="settlement of the surface [mm]")
+    for a in (ax, az):
+        a.axvspan(s.start, s.end, color="0.9", label="shaking")
+    az.axhline(3, color="k", lw=0.6, ls="--", label="rigid above (frictional disks)")
+    ax.set(ylabel="settlement of the surface [mm]")
+    az.set(xlabel="time [s]", ylabel="contacts per grain (core)")
     ax.legend()
+    az.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
