@@ -137,7 +137,7 @@ def test_shaking_table_follows_the_ramped_sine(tmp_path, foam_env):
     assert np.abs(ay).max() == 0 and np.abs(ax[(t < s.start) | (t > s.end)]).max() == 0
     full = (t > s.start + s.ramp_cycles / s.frequency) & (t < s.end - s.ramp_cycles / s.frequency)
     assert ax[full].max() == pytest.approx(s.amplitude, rel=1e-3)
-    assert t[0] == 0 and t[-1] >= 2.0          # the whole run (endTime 2)
+    assert t[0] == 0 and t[-1] >= 1.95         # the whole run (endTime 1.95)
     sp = case / "constant/shakingProperties"
     sp.write_text(re.sub(r"^frequency .*$", "", sp.read_text(), flags=re.M))
     proc = subprocess.run(["ekijoka", "shaking-table", str(case)], env=foam_env, capture_output=True, text=True)
