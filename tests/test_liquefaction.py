@@ -93,6 +93,16 @@ def test_saturated_bed_at_rest_stays_hydrostatic(tmp_path, foam_env):
     assert np.abs(rec.stress_ratio[later] - 1).max() < 0.15
     # the bed did not creep: its surface moved less than 1 % of a grain
     assert abs(rec.surface[-1] - rec.surface[0]) < 2e-5
+    # a rigid skeleton (frictional disks: more than 3 contacts per grain), counted by
+    # LIGGGHTS and, equally, from the dumped positions' overlaps
+    from ekijoka.readers.dump import read_dump
+    frame = read_dump(run / "DEM/positions.dump")[-1]
+    width = frame.hi[0] - frame.lo[0]
+    by_liggghts = _liquefaction.coordination(frame, width, rec.surface[0])
+    del frame.columns["c_contacts"]
+    by_overlap = _liquefaction.coordination(frame, width, rec.surface[0])
+    print("contacts per grain", by_liggghts, by_overlap)
+    assert 3 < by_liggghts < 5 and abs(by_overlap - by_liggghts) < 0.05
 
 
 def test_shaken_loose_bed_raises_r_u_above_0_8(tmp_path, foam_env):

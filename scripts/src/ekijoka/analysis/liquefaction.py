@@ -81,9 +81,11 @@ def bed_surface(frame, width, columns=20):
     return float(np.mean(tops))
 
 
-# contacts from the dump's positions: an overlap above half the dump's resolution
-# (6 significant digits: 1 um across a 0.2 m box)
-OVERLAP_TOL = 5e-7
+# contacts from the dump's positions: any overlap (a linear spring carries force exactly
+# while its grains overlap). On a small bed this count equals LIGGGHTS's contact/atom
+# grain for grain; a threshold would miss the liquefied bed's barely loaded contacts,
+# whose overlaps are below a micrometre.
+OVERLAP_TOL = 0.0
 
 
 def coordination(frame, width, surface):
@@ -92,7 +94,8 @@ def coordination(frame, width, surface):
     the loose top), a measure of the skeleton's stiffness: a linear-spring skeleton's
     moduli grow with it (effective-medium theory), and frictional disks below 3 contacts
     per grain have no rigid skeleton (isostatic limit). From LIGGGHTS's per-grain contact
-    count when the dump has it (c_contacts), else from the overlaps of the positions."""
+    count when the dump has it (c_contacts), else from the overlaps of the positions
+    (the dump's 6 digits: about 1e-6 m across a 0.2 m box)."""
     x, y = frame["x"], frame["y"]
     core = (x > 0.25 * width) & (x < 0.75 * width) & (y > 0.1 * surface) & (y < 0.75 * surface)
     if "c_contacts" in frame.columns:
