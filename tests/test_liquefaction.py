@@ -142,7 +142,7 @@ def test_shaking_table_follows_the_ramped_sine(tmp_path, foam_env):
     rows = re.findall(r"^\(([-0-9.e+]+) \(\(([-0-9.e+]+) ([-0-9.e+]+) ([-0-9.e+]+)\)", text, flags=re.M)
     t, ax, ay = (np.array([float(r[k]) for r in rows]) for k in (0, 1, 2))
     s = Shaking.read(case)
-    assert (s.amplitude, s.frequency, s.cycles, s.start) == (1.5, 10.0, 10.0, 0.2)
+    assert (s.amplitude, s.frequency, s.cycles, s.start) == (2.5, 10.0, 10.0, 0.2)
     assert np.abs(ax - s.amplitude * s.envelope(t) * np.sin(2 * np.pi * s.frequency * (t - s.start))).max() < 1e-8
     assert np.abs(ay).max() == 0 and np.abs(ax[(t < s.start) | (t > s.end)]).max() == 0
     full = (t > s.start + s.ramp_cycles / s.frequency) & (t < s.end - s.ramp_cycles / s.frequency)

@@ -102,7 +102,9 @@ void Foam::ekijoka::frameAcceleration::readTable(const dictionary& coeffs)
 Foam::vector Foam::ekijoka::frameAcceleration::value(const scalar t) const
 {
     if (!active()) return Zero;
-    if (t < times_.first() || t > times_.last())
+    // a time a rounding past the table's end (a sum of steps) is at its end
+    const scalar tol = 1e-9*max(mag(times_.last()), 1);
+    if (t < times_.first() - tol || t > times_.last() + tol)
     {
         inputError
         (

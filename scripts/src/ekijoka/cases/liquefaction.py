@@ -103,7 +103,7 @@ class Shaking:
         return self.amplitude * self.envelope(t) * np.sin(2 * np.pi * self.frequency * (t - self.start))
 
     def table(self, end_time, per_cycle=64):
-        """tabulatedAccelerationSource rows (t, a) from 0 to end_time: per_cycle rows per
+        """tabulatedAccelerationSource rows (t, a) from 0 past end_time: per_cycle rows per
         cycle while shaking (its spline then follows the sine to 1e-4 of A), the ends of
         the shaking, and two rows before and after it."""
         t = np.linspace(self.start, self.end, int(round(self.cycles * per_cycle)) + 1)
@@ -112,8 +112,9 @@ class Shaking:
         step = t[1] - t[0]
         before = [0.0, self.start / 2] if self.start > 2 * step else [0.0]
         before = [b for b in before if b < self.start - 2 * step] + [self.start - 2 * step, self.start - step]
+        # past endTime by 1 %: the last step's time, a sum of steps, can round above it
         after = [self.end + step, self.end + 2 * step, self.end + 1 / self.frequency,
-                 max(end_time, self.end + 2 / self.frequency)]
+                 max(1.01 * end_time, self.end + 2 / self.frequency)]
         before = [b for b in before if b >= 0]
         times = np.unique(np.concatenate([before, t, after]))
         return times, self.acceleration(times)
