@@ -71,7 +71,7 @@ def goals(rec):
     return rows
 
 
-def goal_table(records):
+def goal_table(records, decays):
     out = ["| bed | depth [mm] | sigma'_v0 [Pa] | max r_u shaking | max r_u, mean over a period | "
            "min sigma'_v/sigma'_v0 | max abs(r_u + ratio - 1) | abs(r_u) at rest |",
            "|---|---|---|---|---|---|---|---|"]
@@ -102,7 +102,7 @@ def goal_table(records):
             out.append(f"{rec.name}: stiffness: contacts per grain in the core {before:.2f} before the shaking, "
                        f"{z[low]:.2f} at its lowest ({rec.surface_t[low]:.2f} s; a frictional 2D skeleton is "
                        f"rigid above 3), {z[-1]:.2f} at {rec.surface_t[-1]:.2f} s ({z[-1] / before:.2f} of before)")
-        r = _liquefaction.reconsolidation(rec)
+        r = decays[rec.name]
         if r is None:
             out.append(f"{rec.name}: reconsolidation: no decay of the excess pressure after the shaking to fit")
         else:
@@ -155,14 +155,14 @@ def plot_settlement(records, out):
     plt.close(fig)
 
 
-def plot_reconsolidation(records, out):
+def plot_reconsolidation(records, decays, out):
     """The bed's mean r_u after the shaking (log scale) with the fitted decay and
     Terzaghi's first mode through the fit's first point."""
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7, 4))
     for rec in records:
-        r = _liquefaction.reconsolidation(rec)
+        r = decays[rec.name]
         if r is None:
             continue
         line, = ax.semilogy(r["t"], np.clip(r["ru"], 1e-3, None), "o", ms=3, label=f"{rec.name}: mean r_u")
@@ -246,13 +246,15 @@ def run(args):
         k = permeability.get(b.name, _liquefaction.measured_permeability(b))
         records.append(_liquefaction.measure_bed(b, name=b.name if b != run_dir else None, permeability=k))
     write_csv(records, run_dir / "liquefaction.csv")
-    table = goal_table(records)
+    # each bed's decay after the shaking, fitted once for the table and the plot
+    decays = {rec.name: _liquefaction.reconsolidation(rec) for rec in records}
+    table = goal_table(records, decays)
     print(table)
     (run_dir / "liquefaction.md").write_text(table + "\n")
     plots = run_dir / "plots"
     plots.mkdir(exist_ok=True)
     plot_ru(records, plots / "liquefaction_ru.png")
     plot_settlement(records, plots / "liquefaction_settlement.png")
-    plot_reconsolidation(records, plots / "liquefaction_reconsolidation.png")
+    plot_reconsolidation(records, decays, plots / "liquefaction_reconsolidation.png")
     plot_frames(records, plots / "liquefaction_frames.png")
     print(f"ekijoka: {run_dir / 'liquefaction.csv'}, {run_dir / 'liquefaction.md'}, {plots}/liquefaction_*.png")
