@@ -51,7 +51,8 @@ def write_csv(records, out):
 def goals(rec):
     """Per depth: the largest r_u and the smallest sigma'_v/sigma'_v0 while shaking, the
     largest |r_u + sigma'_v/sigma'_v0 - 1| there (the two measures against the total
-    stress), and r_u before the shaking (the hydrostatic state, after the first 20 ms while
+    stress), each also of the means over one shaking period (within a period the shaking's
+    inertial pressure and the contact stress swing out of phase), and r_u before the shaking (the hydrostatic state, after the first 20 ms while
     the IB takes hold of the grains)."""
     s = rec.shaking
     shaking = (rec.t > s.start) & (rec.t <= s.end)
@@ -62,26 +63,35 @@ def goals(rec):
     period = 1 / s.frequency
     for j, depth in enumerate(rec.depths):
         ru, sr = rec.r_u[:, j], rec.stress_ratio[:, j]
-        mean = np.array([np.nanmean(ru[(rec.t > t - period) & (rec.t <= t)]) for t in rec.t])
+        windows = [(rec.t > t - period) & (rec.t <= t) for t in rec.t]
+        mean = np.array([np.nanmean(ru[w]) for w in windows])
+        mean_sr = np.array([np.nanmean(sr[w]) for w in windows])
+        # a full period inside the shaking: the period means of its first cycle mix in rest
+        full = shaking & (rec.t >= s.start + period)
+        any_ = shaking.any() and full.any()
         rows.append({"depth": depth, "ru_max": np.nanmax(ru[shaking]) if shaking.any() else np.nan,
                      "ru_mean_max": np.nanmax(mean[shaking]) if shaking.any() else np.nan,
                      "sr_min": np.nanmin(sr[shaking]) if shaking.any() else np.nan,
+                     "sr_mean_min": np.nanmin(mean_sr[full]) if any_ else np.nan,
                      "total_err": np.nanmax(np.abs(ru + sr - 1)[shaking]) if shaking.any() else np.nan,
+                     "total_mean_err": np.nanmax(np.abs(mean + mean_sr - 1)[full]) if any_ else np.nan,
                      "ru_rest": np.nanmax(np.abs(ru[before])) if before.any() else np.nan})
     return rows
 
 
 def goal_table(records, decays):
     out = ["| bed | depth [mm] | sigma'_v0 [Pa] | max r_u shaking | max r_u, mean over a period | "
-           "min sigma'_v/sigma'_v0 | max abs(r_u + ratio - 1) | abs(r_u) at rest |",
-           "|---|---|---|---|---|---|---|---|"]
+           "min sigma'_v/sigma'_v0 | min sigma'_v/sigma'_v0, mean over a period | max abs(r_u + ratio - 1) | "
+           "max abs(r_u + ratio - 1), means over a period | abs(r_u) at rest |",
+           "|---|---|---|---|---|---|---|---|---|---|"]
     for rec in records:
         for j, row in enumerate(goals(rec)):
             out.append(f"| {rec.name} (solid {rec.solid_fraction:.3f}) | {row['depth'] * 1e3:.1f} | "
                        f"{rec.sigma_v0_fluid[j]:.1f} | {row['ru_max']:.3f} | {row['ru_mean_max']:.3f} | {row['sr_min']:.3f} | "
-                       f"{row['total_err']:.3f} | {row['ru_rest']:.4f} |")
+                       f"{row['sr_mean_min']:.3f} | {row['total_err']:.3f} | {row['total_mean_err']:.3f} | "
+                       f"{row['ru_rest']:.4f} |")
         settle = rec.surface[0] - rec.surface[-1]
-        out.append(f"| {rec.name} | surface | settlement {settle * 1e3:.2f} mm by t = {rec.surface_t[-1]:.2f} s | | | | | |")
+        out.append(f"| {rec.name} | surface | settlement {settle * 1e3:.2f} mm by t = {rec.surface_t[-1]:.2f} s | | | | | | | |")
     for rec in records:
         d = rec.drainage
         if d is None:
