@@ -147,6 +147,8 @@ class BedRecord:
     drainage: dict = None       # M, the permeability estimate, c_v, t_drain (see drainage())
     path: Path = None           # the bed's folder
     contacts: np.ndarray = None  # mean contacts per grain in the core, at surface_t
+    overburden: np.ndarray = None  # (time, depth) buoyant weight above the piezometer now
+                                   # over that at rest (the grains settle past it)
 
     @property
     def r_u(self):
@@ -231,10 +233,18 @@ def measure_bed(case, name=None, permeability=None):
                      if ((tp > ti - window) & (tp <= ti + 1e-12)).any() else np.nan for ti in t]
     surface = np.array([bed_surface(f, width) for f in frames])
     contacts = np.array([coordination(f, width, surface0) for f in frames])
+    # the total stress at a piezometer's height follows the grains above it: as the bed
+    # settles, some pass below (at 9 mm depth 1.5 mm of settlement is a sixth of it)
+    def weight_above(frame):
+        rho = np.array([rho_s_by_id[int(i)] for i in frame["id"]])
+        return np.array([((rho - rho_f) * area_above(frame["y"], frame["radius"], y)
+                          * 4 * frame["radius"] / (3 * thick)).sum() for y in heights]) * g / width
+    above = np.array([weight_above(f) for f in frames]) / sigma_v0_dem
+    overburden = np.column_stack([np.interp(t, times, above[:, j]) for j in range(len(heights))])
     drain = drainage(case, solid_fraction, c, R.mean(), mu, surface0, shaking.frequency, rho_f, g,
                      k=permeability, load_ratio=float(np.mean(sigma_v0_dem / sigma_v0_fluid)))
     return BedRecord(name, shaking, t, heights, surface0 - heights, u_e, sigma_v, sigma_v0_fluid,
-                     sigma_v0_dem, times, surface, solid_fraction, drain, case, contacts)
+                     sigma_v0_dem, times, surface, solid_fraction, drain, case, contacts, overburden)
 
 
 def drainage(case, solid_fraction, c, radius, mu, height, frequency, rho_f=RHO_W, g=G, k=None,

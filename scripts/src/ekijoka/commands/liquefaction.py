@@ -50,8 +50,9 @@ def write_csv(records, out):
 
 def goals(rec):
     """Per depth: the largest r_u and the smallest sigma'_v/sigma'_v0 while shaking, the
-    largest |r_u + sigma'_v/sigma'_v0 - 1| there (the two measures against the total
-    stress), each also of the means over one shaking period (within a period the shaking's
+    largest |r_u + sigma'_v/sigma'_v0 - w| there (the two measures against the total
+    stress; w the buoyant weight above the piezometer at that time over that at rest, 1
+    until grains settle past it), each also of the means over one shaking period (within a period the shaking's
     inertial pressure and the contact stress swing out of phase), and r_u before the shaking (the hydrostatic state, after the first 20 ms while
     the IB takes hold of the grains)."""
     s = rec.shaking
@@ -63,6 +64,7 @@ def goals(rec):
     period = 1 / s.frequency
     for j, depth in enumerate(rec.depths):
         ru, sr = rec.r_u[:, j], rec.stress_ratio[:, j]
+        w = rec.overburden[:, j] if rec.overburden is not None else 1.0
         windows = [(rec.t > t - period) & (rec.t <= t) for t in rec.t]
         mean = np.array([np.nanmean(ru[w]) for w in windows])
         mean_sr = np.array([np.nanmean(sr[w]) for w in windows])
@@ -73,16 +75,17 @@ def goals(rec):
                      "ru_mean_max": np.nanmax(mean[shaking]) if shaking.any() else np.nan,
                      "sr_min": np.nanmin(sr[shaking]) if shaking.any() else np.nan,
                      "sr_mean_min": np.nanmin(mean_sr[full]) if any_ else np.nan,
-                     "total_err": np.nanmax(np.abs(ru + sr - 1)[shaking]) if shaking.any() else np.nan,
-                     "total_mean_err": np.nanmax(np.abs(mean + mean_sr - 1)[full]) if any_ else np.nan,
+                     "total_err": np.nanmax(np.abs(ru + sr - w)[shaking]) if shaking.any() else np.nan,
+                     "total_mean_err": np.nanmax(np.abs(mean + mean_sr - w)[full]) if any_ else np.nan,
+                     "overburden_min": np.nanmin(w) if np.ndim(w) else 1.0,
                      "ru_rest": np.nanmax(np.abs(ru[before])) if before.any() else np.nan})
     return rows
 
 
 def goal_table(records, decays):
     out = ["| bed | depth [mm] | sigma'_v0 [Pa] | max r_u shaking | max r_u, mean over a period | "
-           "min sigma'_v/sigma'_v0 | min sigma'_v/sigma'_v0, mean over a period | max abs(r_u + ratio - 1) | "
-           "max abs(r_u + ratio - 1), means over a period | abs(r_u) at rest |",
+           "min sigma'_v/sigma'_v0 | min sigma'_v/sigma'_v0, mean over a period | max abs(r_u + ratio - w) | "
+           "max abs(r_u + ratio - w), means over a period | abs(r_u) at rest |",
            "|---|---|---|---|---|---|---|---|---|---|"]
     for rec in records:
         for j, row in enumerate(goals(rec)):
@@ -93,6 +96,10 @@ def goal_table(records, decays):
         settle = rec.surface[0] - rec.surface[-1]
         out.append(f"| {rec.name} | surface | settlement {settle * 1e3:.2f} mm by t = {rec.surface_t[-1]:.2f} s | | | | | | | |")
     for rec in records:
+        if rec.overburden is not None:
+            ends = ", ".join(f"{w:.3f}" for w in rec.overburden[-1])
+            out.append(f"\n{rec.name}: w, the buoyant weight above each piezometer over that at rest "
+                       f"(grains settle past it), at {rec.t[-1]:.2f} s: {ends} (deepest first)")
         d = rec.drainage
         if d is None:
             out.append(f"\n{rec.name}: no modulus test (DEM/modulus.dump): drainage time not estimated")
