@@ -460,6 +460,16 @@ void Foam::ekijoka::demCoupling::attachVirtualMass(const scalar addedDensity)
     // atom-style variables cannot read the radius between runs)
     weighNewParticles();
     cloud_.density -= addedDensity_;
+    // fix rigid weighed its bodies at the set-up run, before the virtual
+    // mass: without it in a body's mass the virtual-mass force (lagged)
+    // would be a bare explicit added mass, unstable for a light body. The
+    // first run sets up again (pre yes) and weighs them with it (a restart
+    // reads the densities with it: weighed right at its set-up)
+    if (dem_->reweighRigidBodies())
+    {
+        Info<< "ekijoka: virtual mass: fix rigid weighs its bodies with it"
+            << endl;
+    }
     if (acceleration_.size() != cloud_.size())
     {
         acceleration_ = vectorField(cloud_.size(), Zero);

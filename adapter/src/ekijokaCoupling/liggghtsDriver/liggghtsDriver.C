@@ -5,6 +5,7 @@
 #include "modify.h"
 #include "atom.h"
 #include "fix_gravity.h"
+#include "fix_rigid.h"
 #include "update.h"
 #include "domain.h"
 #include "fix_property_global.h"
@@ -262,6 +263,41 @@ void Foam::ekijoka::liggghtsDriver::scatter
         if (row + 3 > values.size()) continue;   // inserted since the gather
         for (int k = 0; k < 3; ++k) a[i][k] = values[row + k];
     }
+}
+
+
+namespace
+{
+
+// FixRigid's one-time set-up flag is protected: reach it through a derived
+// class's pointer to member (the flag itself, not a copy of the fix)
+struct rigidFlag
+:
+    LAMMPS_NS::FixRigid
+{
+    static int& first(LAMMPS_NS::FixRigid& fix)
+    {
+        return fix.*(&rigidFlag::firstflag);
+    }
+};
+
+} // End anonymous namespace
+
+
+bool Foam::ekijoka::liggghtsDriver::reweighRigidBodies()
+{
+    auto* lmp = static_cast<LAMMPS_NS::LAMMPS*>(lmp_);
+    bool found = false;
+    for (int i = 0; i < lmp->modify->nfix; ++i)
+    {
+        LAMMPS_NS::Fix* fix = lmp->modify->fix[i];
+        if (std::string(fix->style) != "rigid") continue;
+        // init() of the next run with set-up (pre yes) then sums the
+        // masses, centres and inertia of the bodies' atoms as they are now
+        rigidFlag::first(*static_cast<LAMMPS_NS::FixRigid*>(fix)) = 1;
+        found = true;
+    }
+    return found;
 }
 
 

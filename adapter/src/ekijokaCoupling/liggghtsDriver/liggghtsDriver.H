@@ -142,6 +142,12 @@ public:
         void setUp();
 
 
+        //- Make every fix rigid weigh its bodies again at the next set-up
+        //  run: it weighs them (mass, centre, inertia) once, at the first,
+        //  and the virtual mass changes the densities after that. False if
+        //  the deck has no fix rigid.
+        bool reweighRigidBodies();
+
         //- Run one LIGGGHTS command
         void command(const std::string& line);
 

@@ -173,7 +173,9 @@ def measure_bed(case, name=None, permeability=None):
     c = float(FoamFile(case / "constant/demProperties")["immersedBoundary"].get("fluidRadiusRatio", 1.0))
     deck = case / "DEM/in.liggghts"
     dt = float(_deck_value(deck, "timestep")[0])
-    frames = read_dump(case / "DEM/positions.dump")
+    # the grains only: a structure's spheres (DEM/structures.json) are no part of the bed
+    from .structures import grains_only
+    frames = grains_only(case, read_dump(case / "DEM/positions.dump"))
     f0 = frames[0]
     width, thick = f0.hi[0] - f0.lo[0], f0.hi[2] - f0.lo[2]
     rho_s_by_id = grain_densities(case / "DEM/grains.in")
@@ -320,7 +322,9 @@ def constrained_modulus(case, rho_f=RHO_W, g=G, load=0.1, layer=0.004):
         f = read_dump(path)[-1]
         order = np.argsort(f["id"])
         return {k: v[order] for k, v in f.columns.items()}, f
-    before, frame = by_id(case / "DEM/bed.dump")
+    # the deposit's own (a bed with structures: DEM/deposit.dump, before they were placed)
+    deposit = case / "DEM/deposit.dump"
+    before, frame = by_id(deposit if deposit.is_file() else case / "DEM/bed.dump")
     after, _ = by_id(case / "DEM/modulus.dump")
     width, thick = frame.hi[0] - frame.lo[0], frame.hi[2] - frame.lo[2]
     rho_s = np.array([grain_densities(case / "DEM/grains.in")[int(i)] for i in before["id"]])
