@@ -20,10 +20,12 @@ PIEZOMETERS = (0.004, 0.008, 0.012, 0.016)     # on the deck's 4 mm stress layer
 
 def small_bed(root, env, *, bed="loose", end_time=0.06, shaking=None, nu=None, kn=None, delta_t=None,
               nprocs=1, width=WIDTH, height=HEIGHT, grains=GRAINS, level=LEVEL, cell=0.0005,
-              piezometers=PIEZOMETERS):
+              piezometers=PIEZOMETERS, structures=None, write_interval=None):
     """The scene's bed folder, narrowed: blockMesh, setFields and topoSet dictionaries
     rewritten for width x height (cells of `cell`), bedProperties' grains and box, the
-    water table at `level`; then Allrun.bed."""
+    water table at `level`; then Allrun.bed. structures: the text of a
+    constant/structureProperties (tests/test_structures.py); write_interval: the fields'
+    and particles' writes, in steps."""
     case = clone_case("liquefaction", root / "scene")
     run = case / bed
     run.mkdir()
@@ -47,6 +49,8 @@ def small_bed(root, env, *, bed="loose", end_time=0.06, shaking=None, nu=None, k
     cd = run / "system/controlDict"
     text = cd.read_text()
     text = re.sub(r"^endTime .*$", f"endTime {end_time};", text, flags=re.M)
+    if write_interval is not None:
+        text = re.sub(r"^writeInterval\s+.*$", f"writeInterval {write_interval};", text, flags=re.M)
     if delta_t is not None:
         text = re.sub(r"^(deltaT|maxDeltaT)\s+.*$", rf"\g<1> {delta_t};", text, flags=re.M)
     cd.write_text(text)
@@ -67,6 +71,8 @@ def small_bed(root, env, *, bed="loose", end_time=0.06, shaking=None, nu=None, k
     if nu is not None:
         tp = run / "constant/transportProperties"
         tp.write_text(re.sub(r"(water\s*\{[^}]*nu\s+)[^;]*;", rf"\g<1>{nu};", tp.read_text()))
+    if structures is not None:
+        (run / "constant/structureProperties").write_text(structures)
     friction = {"loose": "0.8", "dense": "0.0"}[bed]
     proc = subprocess.run(["sh", str(case / "Allrun.bed"), friction, "-np", str(nprocs)], cwd=run, env=env,
                           capture_output=True, text=True, timeout=1800)

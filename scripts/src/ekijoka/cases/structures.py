@@ -18,11 +18,12 @@ counted each time): the density is the body's mass over N 4/3 pi R^3.
 
 The buoyancy the IB gives a body is short of right: its momentum-exchange load gives
 every particle the buoyancy of its own disk, rho g pi (c R)^2 t, so a body of N
-overlapping disks gets rho g N pi (c R)^2 t instead of rho g V_f (measured: 1.31 x for
-the shipped footing, tests/test_structures.py). The coupling knows no bodies; the
-correction is the deck's (DEM/bodies.in): each atom of a body gets
--rho (N pi (c R)^2 t - V_f)/N (g - a(t)), the excess taken back in the container's
-frame (fix addforce, summed by fix rigid like the fluid's own load)."""
+overlapping disks gets rho g N pi (c R)^2 t instead of rho g V_f (1.74 x for the
+shipped footing, 2.06 x for the pipe; tests/test_structures.py measures it). The coupling
+knows no bodies; the correction is the deck's (DEM/bodies.in): each atom of a body gets
+rho (N pi (c R)^2 t - V_f)/N (g - a(t)) (g down, a(t) the container's acceleration): the
+excess lift taken back in the container's frame, by fix addforce, which fix rigid sums
+with the fluid's own load."""
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -164,10 +165,30 @@ def write_decks(case, structures, z=0.00125):
     rho_f = float(FoamFile(case / "constant/transportProperties")["water"]["rho"])
     g = float(np.linalg.norm(FoamFile(case / "constant/g")["value"]))
     names = " ".join(s.name for s in structures)
-    atoms = ["# The structures' atoms (ekijoka structures): each a group, all in `structures`"]
+    # LIGGGHTS creates no atoms after a restart with per-atom data (contact history): the
+    # box and the grains as deposited (DEM/bed.dump's last frame, at rest), then theirs
+    from ..analysis.liquefaction import grain_densities
+    from ..readers.dump import last_frame
+
+    bed = last_frame(dem / "bed.dump")
+    rho_s = grain_densities(dem / "grains.in")
+    # the fluid's box (in.deposit dumped the bed in its taller box of the rain)
+    lo, hi = bed.lo, bed.hi.copy()
+    hi[1] = float(FoamFile(case / "constant/bedProperties")["height"])
+    atoms = ["# The bed as deposited (DEM/bed.dump) and the structures' atoms (ekijoka structures)",
+             f"region          tank block {lo[0]:.9g} {hi[0]:.9g} {lo[1]:.9g} {hi[1]:.9g} {lo[2]:.9g} {hi[2]:.9g} "
+             "units box",
+             "create_box      1 tank"]
+    order = np.argsort(bed["id"])
+    ids = bed["id"][order].astype(int)
+    if (ids != np.arange(1, len(ids) + 1)).any():
+        raise EkijokaError(f"{dem / 'bed.dump'}: the grains' tags are not 1..{len(ids)}; fix: deposit again")
+    for k, xi, yi, zi, ri in zip(ids, *(bed[c][order] for c in ("x", "y", "z", "radius"))):
+        atoms.append(f"create_atoms    1 single {xi:.9g} {yi:.9g} {zi:.9g} units box")
+        atoms.append(f"set             atom {k} diameter {2 * ri:.9g} density {rho_s[k]:g}")
+    atoms.append("group           grains union all")
     settle = ["# The footings settle onto the bed under their buoyant weight (ekijoka structures)"]
-    # after the grains' tags (DEM/grains.in: 1..n)
-    tag = 1 + sum(1 for l in (dem / "grains.in").read_text().splitlines() if l.startswith("create_atoms"))
+    tag = len(ids) + 1                  # after the grains' tags
     info = []
     for s in structures:
         ids = list(range(tag, tag + len(s.x)))
@@ -212,7 +233,7 @@ def write_decks(case, structures, z=0.00125):
     bodies += _frame_acceleration(case)
     for s in structures:
         dv = (s.disk_volume - s.fluid_volume) / len(s.x)
-        bodies.append(f"variable        bx_{s.name} equal {rho_f * dv:.6e}*v_ax")
+        bodies.append(f"variable        bx_{s.name} equal {-rho_f * dv:.6e}*v_ax")
         bodies.append(f"fix             buoy_{s.name} {s.name} addforce v_bx_{s.name} {-rho_f * g * dv:.6e} 0.0")
     (dem / "bodies.in").write_text("\n".join(bodies) + "\n")
     (dem / "structures.json").write_text(json.dumps(info, indent=1) + "\n")

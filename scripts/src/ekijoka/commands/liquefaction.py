@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from ..analysis import liquefaction as _liquefaction
+from ..analysis import structures as _structures
 from .._errors import EkijokaError
 
 
@@ -22,11 +23,15 @@ def add_parser(sub):
     p.add_argument("--permeability", nargs="+", default=[], metavar="BED=K",
                    help="a bed's Darcy permeability [m^2], e.g. loose=3.7e-8; default: BED/permeability/"
                    "permeability.csv (ekijoka bench-permeability --array sample2d), else Gebart's estimate")
+    p.add_argument("--structures", action="store_true",
+                   help="the beds with structures (RUN/loose-structures, RUN/dense-structures: ./Allrun "
+                   "-structures); also RUN/structures.csv and plots/liquefaction_structures.png")
 
 
-def beds(run_dir):
+def beds(run_dir, suffix=""):
     run_dir = Path(run_dir)
-    found = [run_dir / b for b in ("loose", "dense") if (run_dir / b / "constant/shakingProperties").is_file()]
+    found = [run_dir / (b + suffix) for b in ("loose", "dense")
+             if (run_dir / (b + suffix) / "constant/shakingProperties").is_file()]
     if not found and (run_dir / "constant/shakingProperties").is_file():
         found = [run_dir]
     if not found:
@@ -196,7 +201,9 @@ def plot_frames(records, out, panels=4):
                              squeeze=False)
     axes = axes.T       # one column per bed, time down
     for k, rec in enumerate(records):
-        frames = read_dump(rec.path / "DEM/positions.dump")
+        everything = read_dump(rec.path / "DEM/positions.dump")
+        # the structures drawn grey over the grains (DEM/structures.json)
+        frames = _structures.grains_only(rec.path, everything)
         s = rec.shaking
         wanted = [s.start, s.start + 0.5 * (s.end - s.start), s.end, rec.surface_t[-1]]
         shown = [int(np.argmin(np.abs(rec.surface_t - tw))) for tw in wanted[:panels]]
@@ -220,9 +227,137 @@ def plot_frames(records, out, panels=4):
                                      transOffset=ax.transData, array=value, cmap="viridis")
             coll.set_clim(*lim)
             ax.add_collection(coll)
+            if len(everything[i]) > len(f):
+                e = everything[i]
+                m = ~np.isin(e["id"], f["id"])
+                ax.add_collection(EllipseCollection(2 * e["radius"][m], 2 * e["radius"][m], 0, units="x",
+                                                    offsets=np.column_stack([e["x"][m], e["y"][m]]),
+                                                    transOffset=ax.transData, facecolors="0.35", edgecolors="none"))
             ax.set(xlim=(0, width), ylim=(0, 1.15 * rec.surface[0]), aspect="equal",
                    title=f"{rec.name}, t = {rec.surface_t[i]:.2f} s", xticks=[], yticks=[])
         fig.colorbar(coll, ax=axes[k, :].tolist(), label=label, shrink=0.6)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def write_structures_csv(bodies, out):
+    lines = ["bed,structure,kind,time,x,y,rise,tilt_deg"]
+    for bed, recs in bodies.items():
+        for b in recs:
+            for t, x, y, r, a in zip(b.t, b.x, b.y, b.rise, b.angle):
+                lines.append(f"{bed},{b.name},{b.kind},{t:.5f},{x:.6f},{y:.6f},{r:.7f},{np.degrees(a):.4f}")
+    Path(out).write_text("\n".join(lines) + "\n")
+
+
+def structures_table(records, bodies):
+    """Per bed and structure: its settlement (footing) or uplift (pipe) and tilt by the
+    shaking's end and by the run's."""
+    out = ["| bed | structure | key | before the shaking | by its end | by the run's end | tilt by the end [deg] |",
+           "|---|---|---|---|---|---|---|"]
+    for rec in records:
+        s = rec.shaking
+        for b in bodies[rec.name]:
+            i0 = int(np.argmin(np.abs(b.t - s.start)))
+            i1 = int(np.argmin(np.abs(b.t - s.end)))
+            sign, what = (-1, "settlement") if b.kind == "footing" else (1, "uplift")
+            key = (f"q = {b.info['keys']['bearingPressure']} Pa" if b.kind == "footing"
+                   else f"SG {b.info['keys']['specificGravity']}")
+            move = [sign * (b.rise[i] - b.rise[i0]) * 1e3 for i in (i1, -1)]
+            out.append(f"| {rec.name} | {b.name} ({what}, mm) | {key} | {sign * b.rise[i0] * 1e3:.2f} "
+                       f"(since t = 0) | {move[0]:.2f} | {move[1]:.2f} at {b.t[-1]:.2f} s | "
+                       f"{np.degrees(b.angle[-1] - b.angle[i0]):.2f} |")
+    return "\n".join(out)
+
+
+def plot_structures(records, bodies, out):
+    """Settlement of the footing and uplift of the pipe (mm, from the shaking's start) and
+    their tilt against time, each bed a colour."""
+    import matplotlib.pyplot as plt
+
+    fig, (ax, at) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    s = records[0].shaking
+    for k, rec in enumerate(records):
+        for b in bodies[rec.name]:
+            i0 = int(np.argmin(np.abs(b.t - s.start)))
+            style = "-" if b.kind == "footing" else "--"
+            label = f"{rec.name}: {b.name} " + ("settlement" if b.kind == "footing" else "uplift")
+            sign = -1 if b.kind == "footing" else 1
+            ax.plot(b.t, sign * (b.rise - b.rise[i0]) * 1e3, style, color=f"C{k}", label=label)
+            at.plot(b.t, np.degrees(b.angle - b.angle[i0]), style, color=f"C{k}", label=f"{rec.name}: {b.name}")
+    for a in (ax, at):
+        a.axvspan(s.start, s.end, color="0.9", label="shaking")
+        a.legend(fontsize=7)
+    ax.set(ylabel="settlement / uplift [mm]", title="what stands on the bed")
+    at.set(xlabel="time [s]", ylabel="rotation [deg] (anticlockwise)")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def plot_frames_ru(records, out, panels=4):
+    """Each bed at `panels` of its write times (before, during, after the shaking): the
+    fluid's r_u in colour, (p - p_hydrostatic) / sigma'_v0(y) per cell (p as written, the
+    pore pressure where phiS < 0.5: the grains' own cells left blank; sigma'_v0 that of
+    the piezometers, linear to zero at the surface, as in ekijoka liquefaction's frames;
+    the pressure includes the shaking's inertial swing), the grains as outlines and the
+    structures (DEM/structures.json) filled."""
+    import re
+
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import EllipseCollection
+    from foamlib import FoamFile
+
+    from ..readers.dump import read_dump
+    from ..readers.foam import read_internal_field, time_dirs
+
+    fig, axes = plt.subplots(panels, len(records), figsize=(7 * len(records), 2.0 * panels + 0.6), squeeze=False)
+    axes = axes.T
+    for k, rec in enumerate(records):
+        case = rec.path
+        nx, ny = (int(v) for v in re.search(r"\((\d+) (\d+) 1\)", (case / "system/blockMeshDict").read_text()).groups())
+        frames = read_dump(case / "DEM/positions.dump")
+        width, height = frames[0].hi[0] - frames[0].lo[0], frames[0].hi[1] - frames[0].lo[1]
+        times = [(t, p) for t, p in time_dirs(case) if (p / "p").is_file()]
+        dt = float(_liquefaction._deck_value(case / "DEM/in.liggghts", "timestep")[0])
+        if not times:
+            continue
+        s = rec.shaking
+        wanted = [s.start, s.start + 0.5 * (s.end - s.start), s.end, times[-1][0]]
+        shown = sorted({int(np.argmin([abs(t - w) for t, _ in times])) for w in wanted[:panels]})
+        transport = FoamFile(case / "constant/transportProperties")
+        rho_f, rho_air = float(transport["water"]["rho"]), float(transport["air"]["rho"])
+        g = float(np.linalg.norm(FoamFile(case / "constant/g")["value"]))
+        water = _liquefaction.read_series(case, "water")
+        level = np.interp(0.0, water[:, 0], water[:, 1]) / (width * (frames[0].hi[2] - frames[0].lo[2]))
+        yc = (np.arange(ny) + 0.5) * height / ny
+        surface0 = rec.depths[0] + rec.heights[0]
+        s0 = np.interp(yc, rec.heights[::-1], rec.sigma_v0_fluid[::-1])
+        top = yc > rec.heights.min()
+        s0[top] = rec.sigma_v0_fluid[-1] * np.clip((surface0 - yc[top]) / rec.depths[-1], 0.05, None)
+        p_hs = rho_f * g * (level - yc) - rho_air * g * level
+        info = _structures.read_info(case)
+        for j, i in enumerate(shown):
+            t, path = times[i]
+            ax = axes[k, j]
+            pf = read_internal_field(path / "p", nx * ny).reshape(ny, nx)
+            ru = (pf - p_hs[:, None]) / s0[:, None]
+            ru[yc > surface0] = np.nan
+            if (path / "phiS").is_file():
+                ru[read_internal_field(path / "phiS", nx * ny).reshape(ny, nx) >= 0.5] = np.nan
+            im = ax.imshow(ru, origin="lower", extent=(0, width, 0, height), cmap="coolwarm", vmin=-0.5, vmax=1.5,
+                           interpolation="nearest")
+            f = frames[int(np.argmin([abs(fr.step * dt - t) for fr in frames]))]
+            body = np.zeros(len(f["id"]), bool)
+            for b in info:
+                body |= (f["id"] >= b["ids"][0]) & (f["id"] <= b["ids"][1])
+            for m, face in ((~body, "none"), (body, "0.2")):
+                coll = EllipseCollection(2 * f["radius"][m], 2 * f["radius"][m], 0, units="x",
+                                         offsets=np.column_stack([f["x"][m], f["y"][m]]), transOffset=ax.transData,
+                                         facecolors=face, edgecolors="k", linewidths=0.2)
+                ax.add_collection(coll)
+            ax.set(xlim=(0, width), ylim=(0, 1.15 * surface0), aspect="equal", xticks=[], yticks=[],
+                   title=f"{rec.name}, t = {t:.2f} s")
+        fig.colorbar(im, ax=axes[k, :].tolist(), label="r_u = (p - p_hydrostatic) / sigma'_v0", shrink=0.6)
     fig.savefig(out, dpi=110)
     plt.close(fig)
 
@@ -236,7 +371,7 @@ def run(args):
             permeability[bed] = float(value)
         except ValueError:
             raise EkijokaError(f"--permeability {item}: not BED=K; fix: e.g. --permeability loose=1.2e-9") from None
-    found = beds(run_dir)
+    found = beds(run_dir, "-structures" if args.structures else "")
     unknown = set(permeability) - {b.name for b in found}
     if unknown:
         raise EkijokaError(f"--permeability: no bed {', '.join(sorted(unknown))} in {run_dir}; "
@@ -257,4 +392,14 @@ def run(args):
     plot_settlement(records, plots / "liquefaction_settlement.png")
     plot_reconsolidation(records, decays, plots / "liquefaction_reconsolidation.png")
     plot_frames(records, plots / "liquefaction_frames.png")
+    plot_frames_ru(records, plots / "liquefaction_frames_ru.png")
+    bodies = {rec.name: _structures.measure_structures(rec.path) for rec in records}
+    if any(bodies.values()):
+        write_structures_csv(bodies, run_dir / "structures.csv")
+        lines = structures_table(records, bodies)
+        print(lines)
+        with open(run_dir / "liquefaction.md", "a") as md:
+            md.write("\n" + lines + "\n")
+        plot_structures(records, bodies, plots / "liquefaction_structures.png")
+        print(f"ekijoka: {run_dir / 'structures.csv'}, {plots}/liquefaction_structures.png")
     print(f"ekijoka: {run_dir / 'liquefaction.csv'}, {run_dir / 'liquefaction.md'}, {plots}/liquefaction_*.png")
