@@ -17,7 +17,8 @@ from test_liquefaction import small_bed
 RHO, G = 1000.0, 9.81
 
 
-def pipe(sg, centre, diameter=0.008):
+def pipe(sg, centre, diameter=0.008, held=False):
+    """constant/structureProperties with one filled disk (a pipe) of specific gravity sg."""
     return f"""FoamFile {{ version 2.0; format ascii; class dictionary; object structureProperties; }}
 pipe
 {{
@@ -27,38 +28,55 @@ pipe
     sphereRadius    0.001;
     spacing         0.0008;
     specificGravity {sg};
+    held            {str(held).lower()};
 }}
 """
 
 
-def test_neutral_body_in_still_water_keeps_its_place(tmp_path, foam_env):
-    """A filled disk of 37 spheres (8 mm, its fluid disks 1.3 x its union) as heavy as the
-    water it displaces, free in the still water above a small bed, 0.1 s: the fluid's
-    vertical load on its spheres (postProcessing/particles.csv) is the buoyancy of its
-    disks, rho g N pi (c R)^2 t, to 3 % (measured 1.00x), 1.3 x rho g V_f; with the deck's
-    correction the body stays put (its centre moves under 2 % of what the uncorrected
-    excess would have moved it, free, by 0.1 s)."""
-    run = small_bed(tmp_path, foam_env, end_time=0.1, height=0.05, level=0.045, write_interval=320,
-                    structures=pipe(1.0, (0.02, 0.034)))
+def body_run(tmp_path, env, sg, held=False):
+    """A filled disk of 45 spheres (8 mm outline) of specific gravity sg, free in the
+    still water above a small bed (20 mm of water over 24 mm of grains), 0.1 s."""
+    run = small_bed(tmp_path / f"sg{sg}{'held' if held else ''}", env, end_time=0.1, height=0.05, level=0.045,
+                    write_interval=320, structures=pipe(sg, (0.02, 0.034), held=held))
     info = read_info(run)[0]
-    lo, hi = info["ids"]
-    n = hi - lo + 1
     hist = read_particles(run / "postProcessing/particles.csv")
-    t_last = hist.times[-1]
-    p = hist.at(t_last)
-    body = (p["id"] >= lo) & (p["id"] <= hi)
-    fy = p["fy"][body].sum()
-    b_disks, b_true = RHO * G * info["disk_volume"], RHO * G * info["fluid_volume"]
-    print(f"{n} spheres: fluid load {fy:.4e} N at {t_last} s, rho g V_disks {b_disks:.4e}, "
-          f"rho g V_f {b_true:.4e} (ratio {b_disks / b_true:.3f})")
-    assert body.sum() == n
+    p = hist.at(hist.times[-1])
+    body = (p["id"] >= info["ids"][0]) & (p["id"] <= info["ids"][1])
+    assert body.sum() == info["ids"][1] - info["ids"][0] + 1
+    return info, p["fy"][body].sum(), measure_structures(run)[0]
+
+
+def test_body_buoyancy_and_fix_rigid_sums_the_coupling(tmp_path, foam_env):
+    """The fluid's vertical load on a body's spheres (postProcessing/particles.csv, by
+    0.09 s) is the buoyancy of its overlapping disks, rho g N pi (c R)^2 t, to 3 %
+    (measured 1.004 x, the disks 2.0 x what the body displaces): the excess the deck
+    takes back. Then a body of specific gravity 0.5 rises (fix rigid sums the upward
+    per-atom loads; measured 6.9 mm by 0.1 s), while one as heavy as the water it
+    displaces barely moves: under 20 % of the light one's rise (measured 1.1 mm, 16 %;
+    the uncorrected excess, 2 x the light body's net lift, would raise it faster than the
+    light one). Its rotation stays under 0.2 degrees."""
+    neutral, fy, still = body_run(tmp_path, foam_env, 1.0)
+    b_disks, b_true = RHO * G * neutral["disk_volume"], RHO * G * neutral["fluid_volume"]
+    print(f"fluid load {fy:.4e} N, rho g V_disks {b_disks:.4e}, rho g V_f {b_true:.4e} "
+          f"(ratio {b_disks / b_true:.3f}); neutral body rose {still.rise[-1] * 1e3:.3f} mm")
     assert abs(fy / b_disks - 1) < 0.03
-    assert b_disks / b_true > 1.2
-    rec = measure_structures(run)[0]
-    # free, the excess would lift the body at (B_disks - B_f) / (m + m_V) (its mass and the
-    # virtual mass LIGGGHTS integrates, C_V rho per sphere volume)
-    m_v = RHO * n * 4 / 3 * np.pi * info["radius"] ** 3
-    free = 0.5 * (b_disks - b_true) / (info["mass"] + m_v) * rec.t[-1] ** 2
-    print(f"centre moved {abs(rec.rise).max() * 1e6:.2f} um (uncorrected, free: {free * 1e6:.0f} um), "
-          f"rotated {np.degrees(np.abs(rec.angle).max()):.3f} deg")
-    assert abs(rec.rise).max() < 0.02 * free
+    assert b_disks / b_true > 1.5
+    _, _, light = body_run(tmp_path, foam_env, 0.5)
+    print(f"light body rose {light.rise[-1] * 1e3:.3f} mm, "
+          f"rotations {np.degrees(np.abs(still.angle).max()):.3f}, {np.degrees(np.abs(light.angle).max()):.3f} deg")
+    assert light.rise[-1] > 2e-3
+    assert abs(still.rise).max() < 0.2 * light.rise[-1]
+    assert np.degrees(np.abs(still.angle).max()) < 0.2
+
+
+def test_held_body_gets_the_buoyancy_of_its_disks(tmp_path, foam_env):
+    """The same body held still (fix rigid's force and torque off) in the still water:
+    the fluid's vertical load on its spheres is the buoyancy of its overlapping disks,
+    rho g N pi (c R)^2 t, to 3 %, twice rho g V_f of what it displaces: the excess
+    DEM/bodies.in takes back."""
+    info, fy, rec = body_run(tmp_path, foam_env, 1.0, held=True)
+    b_disks, b_true = RHO * G * info["disk_volume"], RHO * G * info["fluid_volume"]
+    print(f"held: fluid load {fy:.5e} N = {fy / b_disks:.4f} rho g V_disks = {fy / b_true:.4f} rho g V_f; "
+          f"moved {abs(rec.rise).max() * 1e9:.1f} nm")
+    assert abs(rec.rise).max() < 1e-8
+    assert abs(fy / b_disks - 1) < 0.03

@@ -108,6 +108,13 @@ void Foam::ekijoka::demCoupling::checkInitialParticles() const
     x.sort();
     const labelList& order = x.indices();
     const scalar rMax = max(cloud_.radius);
+    // the spheres of one rigid body (fix rigid) overlap by design
+    const std::vector<int> body = dem_->rigidBodies();
+    const auto bodyOf = [&](const label i)
+    {
+        const label tag = cloud_.id[i];
+        return tag >= 1 && tag <= label(body.size()) ? body[tag - 1] : 0;
+    };
     forAll(order, a)
     {
         const label i = order[a];
@@ -115,6 +122,7 @@ void Foam::ekijoka::demCoupling::checkInitialParticles() const
         {
             const label j = order[b];
             if (x[b] - x[a] > cloud_.radius[i] + rMax) break;
+            if (bodyOf(i) > 0 && bodyOf(i) == bodyOf(j)) continue;
             const scalar dist = mag(cloud_.position[j] - cloud_.position[i]);
             const scalar overlap = cloud_.radius[i] + cloud_.radius[j] - dist;
             const scalar dMin = 2*min(cloud_.radius[i], cloud_.radius[j]);
@@ -333,8 +341,23 @@ void Foam::ekijoka::demCoupling::checkStability(const Time& runTime) const
     scalar tContact = 0;
     if (cloud_.size())
     {
+        // a sphere of a rigid body (fix rigid) moves with the body's mass
+        const std::vector<int> body = dem_->rigidBodies();
+        const auto bodyOf = [&](const label i)
+        {
+            const label tag = cloud_.id[i];
+            return tag >= 1 && tag <= label(body.size()) ? body[tag - 1] : 0;
+        };
+        Map<scalar> bodyMass;
+        forAll(cloud_.id, i)
+        {
+            if (bodyOf(i) > 0) bodyMass(bodyOf(i)) += cloud_.mass(i);
+        }
         scalar mMin = GREAT;
-        forAll(cloud_.id, i) mMin = min(mMin, cloud_.mass(i));
+        forAll(cloud_.id, i)
+        {
+            mMin = min(mMin, bodyOf(i) > 0 ? bodyMass[bodyOf(i)] : cloud_.mass(i));
+        }
         const scalar mEff = cloud_.size() > 1 ? 0.5*mMin : mMin;
         double kn = 0, gamman = 0;
         bool perMass = false;

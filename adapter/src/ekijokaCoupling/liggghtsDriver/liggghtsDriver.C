@@ -279,6 +279,17 @@ struct rigidFlag
     {
         return fix.*(&rigidFlag::firstflag);
     }
+
+    //- Each local atom's body (-1: none) and the number of bodies
+    static const int* bodyOf(const LAMMPS_NS::FixRigid& fix)
+    {
+        return fix.*(&rigidFlag::body);
+    }
+
+    static int bodies(const LAMMPS_NS::FixRigid& fix)
+    {
+        return fix.*(&rigidFlag::nbody);
+    }
 };
 
 } // End anonymous namespace
@@ -298,6 +309,34 @@ bool Foam::ekijoka::liggghtsDriver::reweighRigidBodies()
         found = true;
     }
     return found;
+}
+
+
+std::vector<int> Foam::ekijoka::liggghtsDriver::rigidBodies() const
+{
+    auto* lmp = static_cast<LAMMPS_NS::LAMMPS*>(lmp_);
+    const LAMMPS_NS::Atom& atom = *lmp->atom;
+    const long n = maxTag();
+    std::vector<int> local(n, 0), bodies(n, 0);
+    int offset = 0;
+    for (int f = 0; f < lmp->modify->nfix; ++f)
+    {
+        LAMMPS_NS::Fix* fix = lmp->modify->fix[f];
+        if (std::string(fix->style) != "rigid") continue;
+        const auto& rigid = *static_cast<LAMMPS_NS::FixRigid*>(fix);
+        const int* body = rigidFlag::bodyOf(rigid);
+        for (int i = 0; body && i < atom.nlocal; ++i)
+        {
+            if (body[i] >= 0) local[atom.tag[i] - 1] = offset + body[i] + 1;
+        }
+        offset += rigidFlag::bodies(rigid);
+    }
+    MPI_Allreduce
+    (
+        local.data(), bodies.data(), int(n), MPI_INT, MPI_MAX,
+        comm_
+    );
+    return bodies;
 }
 
 

@@ -148,6 +148,10 @@ public:
         //  the deck has no fix rigid.
         bool reweighRigidBodies();
 
+        //- The fix rigid body of each tag from 1 to maxTag, numbered from 1
+        //  over all fix rigid (0: none; collective)
+        std::vector<int> rigidBodies() const;
+
         //- Run one LIGGGHTS command
         void command(const std::string& line);
 
