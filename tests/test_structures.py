@@ -56,7 +56,9 @@ def test_body_buoyancy_and_fix_rigid_sums_the_coupling(tmp_path, foam_env):
     the uncorrected excess, 2 x the light body's net lift, would raise it faster than the
     light one). Its rotation stays under 0.2 degrees."""
     neutral, fy, still = body_run(tmp_path, foam_env, 1.0)
-    b_disks, b_true = RHO * G * neutral["disk_volume"], RHO * G * neutral["fluid_volume"]
+    # LIGGGHTS's world: the coupling scales a disk's load by s = 4R / (3 t c^2)
+    s2d = neutral["scale"]
+    b_disks, b_true = s2d * RHO * G * neutral["disk_volume"], s2d * RHO * G * neutral["fluid_volume"]
     print(f"fluid load {fy:.4e} N, rho g V_disks {b_disks:.4e}, rho g V_f {b_true:.4e} "
           f"(ratio {b_disks / b_true:.3f}); neutral body rose {still.rise[-1] * 1e3:.3f} mm")
     assert abs(fy / b_disks - 1) < 0.03
@@ -71,12 +73,15 @@ def test_body_buoyancy_and_fix_rigid_sums_the_coupling(tmp_path, foam_env):
 
 def test_held_body_gets_the_buoyancy_of_its_disks(tmp_path, foam_env):
     """The same body held still (fix rigid's force and torque off) in the still water:
-    the fluid's vertical load on its spheres is the buoyancy of its overlapping disks,
-    rho g N pi (c R)^2 t, to 3 %, twice rho g V_f of what it displaces: the excess
-    DEM/bodies.in takes back."""
+    the fluid's vertical load on its spheres (as LIGGGHTS gets it, scaled by the 2D
+    sphere-over-disk ratio s) is the buoyancy of its overlapping disks, s rho g N pi
+    (c R)^2 t, to 1 % (measured 1.0000), twice s rho g V_f of what it displaces: the
+    excess DEM/bodies.in takes back."""
     info, fy, rec = body_run(tmp_path, foam_env, 1.0, held=True)
-    b_disks, b_true = RHO * G * info["disk_volume"], RHO * G * info["fluid_volume"]
+    # LIGGGHTS's world: the coupling scales a disk's load by s = 4R / (3 t c^2) (1.088 here)
+    s2d = info["scale"]
+    b_disks, b_true = s2d * RHO * G * info["disk_volume"], s2d * RHO * G * info["fluid_volume"]
     print(f"held: fluid load {fy:.5e} N = {fy / b_disks:.4f} rho g V_disks = {fy / b_true:.4f} rho g V_f; "
           f"moved {abs(rec.rise).max() * 1e9:.1f} nm")
     assert abs(rec.rise).max() < 1e-8
-    assert abs(fy / b_disks - 1) < 0.03
+    assert abs(fy / b_disks - 1) < 0.01 and fy / b_true > 1.9

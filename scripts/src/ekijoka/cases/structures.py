@@ -14,14 +14,19 @@ lattice `spacing` apart, in the scene's one layer (z = the box's middle):
 Volumes: the fluid sees each sphere as a disk of fluidRadiusRatio R through the
 thickness, so a body displaces the union of its disks times the thickness (V_f,
 computed on a fine grid here). LIGGGHTS sums the spheres' masses (their overlaps
-counted each time): the density is the body's mass over N 4/3 pi R^3.
+counted each time): the density is the body's mass over N 4/3 pi R^3. In 2D the
+coupling scales each disk's load by s = 4R/(3 t c^2), the sphere's mass over the disk's
+(loadModel::addScaled), so LIGGGHTS's world is s times as heavy as the fluid's: a body's
+LIGGGHTS mass is s x its mass as the fluid sees it (a pipe: s SG rho V_f), and a
+footing's bearing pressure is LIGGGHTS's, (M g - s rho g V_f) / (width t), as the
+grains' contact stresses are (1.09 x the fluid's for R = 1 mm, c = 0.7, t = 2.5 mm).
 
-The buoyancy the IB gives a body is short of right: its momentum-exchange load gives
+The buoyancy the IB gives a body is too large: its momentum-exchange load gives
 every particle the buoyancy of its own disk, rho g pi (c R)^2 t, so a body of N
 overlapping disks gets rho g N pi (c R)^2 t instead of rho g V_f (1.74 x for the
 shipped footing, 2.06 x for the pipe; tests/test_structures.py measures it). The coupling
 knows no bodies; the correction is the deck's (DEM/bodies.in): each atom of a body gets
-rho (N pi (c R)^2 t - V_f)/N (g - a(t)) (g down, a(t) the container's acceleration): the
+s rho (N pi (c R)^2 t - V_f)/N (g - a(t)) (g down, a(t) the container's acceleration): the
 excess lift taken back in the container's frame, by fix addforce, which fix rigid sums
 with the fluid's own load."""
 import json
@@ -47,6 +52,7 @@ class Structure:
     fluid_volume: float         # V_f: the union of its fluid disks x thickness [m^3]
     disk_volume: float          # N pi (c R)^2 t: what the IB's buoyancy counts [m^3]
     keys: dict = field(default_factory=dict)
+    scale: float = 1.0          # the coupling's 2D load scaling 4R / (3 t c^2)
 
     @property
     def density(self):
@@ -134,8 +140,12 @@ def read_structures(case, bed_top=None):
             x, y = pipe_lattice(cx, cy, diameter, spacing, radius)
         v_f = union_area(x, y, c * radius) * thick
         v_disks = len(x) * np.pi * (c * radius) ** 2 * thick
-        mass = (q * width * thick / g + rho_f * v_f) if kind == "footing" else sg * rho_f * v_f
-        out.append(Structure(name, kind, x, y, radius, mass, v_f, v_disks, d))
+        # LIGGGHTS's world: the coupling scales a disk's load by the sphere's mass over the
+        # disk's, s = 4R / (3 t c^2), so that a grain accelerates alike in both; a body of
+        # spheres of R, as heavy in LIGGGHTS as s x its mass as the fluid sees it, does too
+        s_2d = 4 * radius / (3 * thick * c**2)
+        mass = (q * width * thick / g + s_2d * rho_f * v_f) if kind == "footing" else s_2d * sg * rho_f * v_f
+        out.append(Structure(name, kind, x, y, radius, mass, v_f, v_disks, d, scale=s_2d))
     return out
 
 
@@ -199,10 +209,10 @@ def write_decks(case, structures, z=0.00125):
         tag += len(s.x)
         info.append({"name": s.name, "kind": s.kind, "ids": [ids[0], ids[-1]], "radius": s.radius,
                      "mass": s.mass, "fluid_volume": s.fluid_volume, "disk_volume": s.disk_volume,
-                     "density": s.density, "x0": float(s.x.mean()), "y0": float(s.y.mean()),
+                     "density": s.density, "scale": s.scale, "x0": float(s.x.mean()), "y0": float(s.y.mean()),
                      "keys": {k: v if isinstance(v, (int, float, str)) else list(v) for k, v in s.keys.items()}})
         if s.kind == "footing":
-            buoyant = g * (1 - rho_f * s.fluid_volume / s.mass)
+            buoyant = g * (1 - s.scale * rho_f * s.fluid_volume / s.mass)
             settle += [f"neigh_modify    exclude group {s.name} {s.name}",
                        f"fix             gravity_{s.name} {s.name} gravity {buoyant:.6g} vector 0 -1 0",
                        f"fix             settle_{s.name} {s.name} rigid group 1 {s.name} "
@@ -235,7 +245,7 @@ def write_decks(case, structures, z=0.00125):
     # the container's frame (a(t) of constant/shakingProperties, as ekijoka shaking-table)
     bodies += _frame_acceleration(case)
     for s in structures:
-        dv = (s.disk_volume - s.fluid_volume) / len(s.x)
+        dv = s.scale * (s.disk_volume - s.fluid_volume) / len(s.x)
         bodies.append(f"variable        bx_{s.name} equal {-rho_f * dv:.6e}*v_ax")
         bodies.append(f"fix             buoy_{s.name} {s.name} addforce v_bx_{s.name} {-rho_f * g * dv:.6e} 0.0")
     (dem / "bodies.in").write_text("\n".join(bodies) + "\n")

@@ -344,7 +344,7 @@ def plot_frames_ru(records, out, panels=4):
             ru[yc > surface0] = np.nan
             if (path / "phiS").is_file():
                 ru[read_internal_field(path / "phiS", nx * ny).reshape(ny, nx) >= 0.5] = np.nan
-            im = ax.imshow(ru, origin="lower", extent=(0, width, 0, height), cmap="coolwarm", vmin=-0.5, vmax=1.5,
+            im = ax.imshow(ru, origin="lower", extent=(0, width, 0, height), cmap="viridis", vmin=-0.2, vmax=1.2,
                            interpolation="nearest")
             f = frames[int(np.argmin([abs(fr.step * dt - t) for fr in frames]))]
             body = np.zeros(len(f["id"]), bool)
@@ -355,8 +355,11 @@ def plot_frames_ru(records, out, panels=4):
                                          offsets=np.column_stack([f["x"][m], f["y"][m]]), transOffset=ax.transData,
                                          facecolors=face, edgecolors="k", linewidths=0.2)
                 ax.add_collection(coll)
-            ax.set(xlim=(0, width), ylim=(0, 1.15 * surface0), aspect="equal", xticks=[], yticks=[],
+            top = max(1.15 * surface0, (f["y"][body] + f["radius"][body]).max() + 1e-3 if body.any() else 0)
+            ax.set(xlim=(0, width), ylim=(0, top), aspect="equal", xticks=[], yticks=[],
                    title=f"{rec.name}, t = {t:.2f} s")
+        for ax in axes[k, len(shown):]:
+            ax.axis("off")
         fig.colorbar(im, ax=axes[k, :].tolist(), label="r_u = (p - p_hydrostatic) / sigma'_v0", shrink=0.6)
     fig.savefig(out, dpi=110)
     plt.close(fig)
