@@ -48,13 +48,15 @@ def body_run(tmp_path, env, sg, held=False):
 
 def test_body_buoyancy_and_fix_rigid_sums_the_coupling(tmp_path, foam_env):
     """The fluid's vertical load on a body's spheres (postProcessing/particles.csv, by
-    0.09 s) is the buoyancy of its overlapping disks, rho g N pi (c R)^2 t, to 3 %
-    (measured 1.004 x, the disks 2.0 x what the body displaces): the excess the deck
-    takes back. Then a body of specific gravity 0.5 rises (fix rigid sums the upward
-    per-atom loads; measured 6.9 mm by 0.1 s), while one as heavy as the water it
-    displaces barely moves: under 20 % of the light one's rise (measured 1.1 mm, 16 %;
-    the uncorrected excess, 2 x the light body's net lift, would raise it faster than the
-    light one). Its rotation stays under 0.2 degrees."""
+    0.09 s, as LIGGGHTS gets it: scaled by the 2D sphere-over-disk ratio s) is the
+    buoyancy of its overlapping disks, s rho g N pi (c R)^2 t, to 3 % (measured 1.0002 x,
+    the disks 2.0 x what the body displaces): the excess the deck takes back. Then a body
+    of specific gravity 0.5 rises (fix rigid sums the upward per-atom loads; measured
+    3.76 mm by 0.1 s), while one as heavy as the water it displaces stays: under 5 % of
+    the light one's rise (measured -0.024 mm, 0.6 %; before the deck took the excess
+    back in LIGGGHTS's world it rose 1.1 mm, and the whole excess, twice the light
+    body's net lift, would raise it faster than the light one). Its rotation stays under
+    0.2 degrees (measured 0.004)."""
     neutral, fy, still = body_run(tmp_path, foam_env, 1.0)
     # LIGGGHTS's world: the coupling scales a disk's load by s = 4R / (3 t c^2)
     s2d = neutral["scale"]
@@ -67,7 +69,7 @@ def test_body_buoyancy_and_fix_rigid_sums_the_coupling(tmp_path, foam_env):
     print(f"light body rose {light.rise[-1] * 1e3:.3f} mm, "
           f"rotations {np.degrees(np.abs(still.angle).max()):.3f}, {np.degrees(np.abs(light.angle).max()):.3f} deg")
     assert light.rise[-1] > 2e-3
-    assert abs(still.rise).max() < 0.2 * light.rise[-1]
+    assert abs(still.rise).max() < 0.05 * light.rise[-1]
     assert np.degrees(np.abs(still.angle).max()) < 0.2
 
 
