@@ -237,8 +237,9 @@ def write_decks(case, structures, z=0.00125):
         bodies.append(f"neigh_modify    exclude group {s.name} {s.name}")
     # in-plane bodies: forces in x-y, rotation about z only
     # `held true`: the body stays where it is (a check of the fluid's load on it)
-    flags = "".join(f" force {k} off off off torque {k} off off off"
-                    for k, s in enumerate(structures, start=1) if str(s.keys.get("held", "false")) in ("true", "True", "yes", "on"))
+    held = [k for k, s in enumerate(structures, start=1)
+            if str(s.keys.get("held", False)).lower() in ("true", "yes", "on")]
+    flags = "".join(f" force {k} off off off torque {k} off off off" for k in held)
     bodies.append(f"fix             bodies structures rigid group {len(structures)} {names} "
                   f"force * on on off torque * off off on{flags}")
     # the IB's buoyancy excess, taken back: -rho (V_disks - V_f)/N (g - a(t)) per atom, in
