@@ -87,3 +87,26 @@ def test_held_body_gets_the_buoyancy_of_its_disks(tmp_path, foam_env):
           f"moved {abs(rec.rise).max() * 1e9:.1f} nm")
     assert abs(rec.rise).max() < 1e-8
     assert abs(fy / b_disks - 1) < 0.01 and fy / b_true > 1.9
+
+
+def test_union_of_the_disks_and_the_lattices():
+    """ekijoka structures' volumes: the union of one disk is pi r^2 to 0.5 % (a grid of
+    r/40), of two disks a distance d apart pi r^2 + the lens' complement exactly to 0.5 %;
+    the shipped footing (2 x 24 spheres) and pipe (81) overlap 1.81 x and 2.06 x their
+    union."""
+    import pytest
+
+    from ekijoka.cases import structures as st
+
+    r = 0.0007
+    one = st.union_area(np.array([0.0]), np.array([0.0]), r)
+    assert one == pytest.approx(np.pi * r**2, rel=0.005)
+    d = 0.0008
+    lens = 2 * r**2 * np.arccos(d / (2 * r)) - d / 2 * np.sqrt(4 * r**2 - d**2)
+    two = st.union_area(np.array([0.0, d]), np.array([0.0, 0.0]), r)
+    assert two == pytest.approx(2 * np.pi * r**2 - lens, rel=0.005)
+    x, y = st.footing_lattice(0.16, 0.18, 0.04, 2, 0.0008, 0.001)
+    assert len(x) == 48 and len(x) * np.pi * r**2 / st.union_area(x, y, r) == pytest.approx(1.81, abs=0.01)
+    x, y = st.pipe_lattice(0.04, 0.02, 0.01, 0.0008, 0.001)
+    assert len(x) == 81 and len(x) * np.pi * r**2 / st.union_area(x, y, r) == pytest.approx(2.06, abs=0.01)
+    assert np.hypot(x - 0.04, y - 0.02).max() <= 0.004 + 1e-12

@@ -74,8 +74,10 @@ def union_area(x, y, r, cell=None):
 
 def footing_lattice(left, right, bottom, rows, spacing, radius):
     """Centres of a plate from x = left to right with its lowest sphere touching y =
-    bottom: `rows` rows `spacing` apart, each from left + R to right - R."""
-    n = int(round((right - left - 2 * radius) / spacing)) + 1
+    bottom: `rows` rows `spacing` apart, each from left + R to right - R, its spheres
+    evenly at most `spacing` apart."""
+    # at most `spacing` apart (the fluid's disks must overlap), evenly over the width
+    n = int(np.ceil((right - left - 2 * radius) / spacing - 1e-9)) + 1
     xs = np.linspace(left + radius, right - radius, n)
     x, y = np.meshgrid(xs, bottom + radius + spacing * np.arange(rows), indexing="ij")
     return x.ravel(), y.ravel()
