@@ -5,6 +5,7 @@
 #include "modify.h"
 #include "atom.h"
 #include "fix_gravity.h"
+#include "fix_rigid.h"
 #include "update.h"
 #include "domain.h"
 #include "fix_property_global.h"
@@ -262,6 +263,80 @@ void Foam::ekijoka::liggghtsDriver::scatter
         if (row + 3 > values.size()) continue;   // inserted since the gather
         for (int k = 0; k < 3; ++k) a[i][k] = values[row + k];
     }
+}
+
+
+namespace
+{
+
+// FixRigid's one-time set-up flag is protected: reach it through a derived
+// class's pointer to member (the flag itself, not a copy of the fix)
+struct rigidFlag
+:
+    LAMMPS_NS::FixRigid
+{
+    static int& first(LAMMPS_NS::FixRigid& fix)
+    {
+        return fix.*(&rigidFlag::firstflag);
+    }
+
+    //- Each local atom's body (-1: none) and the number of bodies
+    static const int* bodyOf(const LAMMPS_NS::FixRigid& fix)
+    {
+        return fix.*(&rigidFlag::body);
+    }
+
+    static int bodies(const LAMMPS_NS::FixRigid& fix)
+    {
+        return fix.*(&rigidFlag::nbody);
+    }
+};
+
+} // End anonymous namespace
+
+
+bool Foam::ekijoka::liggghtsDriver::reweighRigidBodies()
+{
+    auto* lmp = static_cast<LAMMPS_NS::LAMMPS*>(lmp_);
+    bool found = false;
+    for (int i = 0; i < lmp->modify->nfix; ++i)
+    {
+        LAMMPS_NS::Fix* fix = lmp->modify->fix[i];
+        if (std::string(fix->style) != "rigid") continue;
+        // init() of the next run with set-up (pre yes) then sums the
+        // masses, centres and inertia of the bodies' atoms as they are now
+        rigidFlag::first(*static_cast<LAMMPS_NS::FixRigid*>(fix)) = 1;
+        found = true;
+    }
+    return found;
+}
+
+
+std::vector<int> Foam::ekijoka::liggghtsDriver::rigidBodies() const
+{
+    auto* lmp = static_cast<LAMMPS_NS::LAMMPS*>(lmp_);
+    const LAMMPS_NS::Atom& atom = *lmp->atom;
+    const long n = maxTag();
+    std::vector<int> local(n, 0), bodies(n, 0);
+    int offset = 0;
+    for (int f = 0; f < lmp->modify->nfix; ++f)
+    {
+        LAMMPS_NS::Fix* fix = lmp->modify->fix[f];
+        if (std::string(fix->style) != "rigid") continue;
+        const auto& rigid = *static_cast<LAMMPS_NS::FixRigid*>(fix);
+        const int* body = rigidFlag::bodyOf(rigid);
+        for (int i = 0; body && i < atom.nlocal; ++i)
+        {
+            if (body[i] >= 0) local[atom.tag[i] - 1] = offset + body[i] + 1;
+        }
+        offset += rigidFlag::bodies(rigid);
+    }
+    MPI_Allreduce
+    (
+        local.data(), bodies.data(), int(n), MPI_INT, MPI_MAX,
+        comm_
+    );
+    return bodies;
 }
 
 

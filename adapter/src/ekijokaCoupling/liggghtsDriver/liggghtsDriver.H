@@ -142,6 +142,16 @@ public:
         void setUp();
 
 
+        //- Make every fix rigid weigh its bodies again at the next set-up
+        //  run: it weighs them (mass, centre, inertia) once, at the first,
+        //  and the virtual mass changes the densities after that. False if
+        //  the deck has no fix rigid.
+        bool reweighRigidBodies();
+
+        //- The fix rigid body of each tag from 1 to maxTag, numbered from 1
+        //  over all fix rigid (0: none; collective)
+        std::vector<int> rigidBodies() const;
+
         //- Run one LIGGGHTS command
         void command(const std::string& line);
 
