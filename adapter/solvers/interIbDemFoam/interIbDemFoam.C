@@ -6,15 +6,26 @@ Description
     interFoam (two incompressible immiscible fluids, VoF) with resolved
     particles computed by LIGGGHTS in the same MPI job.
 
-    Only the coupling is added here. The physics fragments (createFields.H,
-    alphaEqn, UEqn.H) are interFoam's own from the v1912 source, found
-    through the include path; pEqn.H is shadowed to add the direct forcing
-    of the immersed boundary. The scene (constant/sceneProperties) says
-    which parts run; without particles the solver is interFoam step for step.
+    Only the coupling is added here. interFoam's own fragments of the v1912
+    source (createFields.H, createAlphaFluxes.H, alphaEqn.H, rhofs.H,
+    correctPhi.H, alphaCourantNo.H, setDeltaT.H, ...) are found through the
+    include path. This folder shadows four of them, each starting with a
+    line that says what differs: pEqn.H (the direct forcing of the immersed
+    boundary, the densities of densitySmoothing.H), UEqn.H (densitySmoothing,
+    explicit momentum advection, a vofAdvection method's continuity term,
+    the solid's viscosity), alphaEqnSubCycle.H (VoF/: a vofAdvection method
+    instead of MULES) and alphaControls.H (finiteVolume's
+    cfdTools/general/include: the keys such a method needs). All their
+    options off, they are upstream's text. pimpleLoop.H is interFoam.C's
+    PIMPLE loop unchanged. The scene (constant/sceneProperties) says which
+    parts run; without particles the solver is interFoam step for step.
 
-    Each time step: set the step (whole DEM steps) -> couple (send loads, run
-    the DEM, receive particles) -> locate the particles' cells (IB) -> PIMPLE
-    loop with direct forcing -> particle loads (IB) -> write.
+    The coupling is shared with pimpleIbDemFoam (../include):
+    createCoupling.H builds it, coupledTimeStep.H is one time step: couple
+    (send loads, run the DEM, receive particles) -> locate the particles'
+    cells (IB) -> PIMPLE loop with direct forcing -> particle loads (IB)
+    -> guards -> write. What the IB takes of this flow is in this folder's
+    createIbFields.H and ibLoads.H.
 
 Usage
     interIbDemFoam [-parallel]; constant/sceneProperties declares fluid
@@ -61,6 +72,7 @@ int main(int argc, char *argv[])
     #include "createVofAdvection.H"
     #include "initCorrectPhi.H"
     #include "createUfIfPresent.H"
+    #include "createIbFields.H"
     #include "createCoupling.H"
 
     turbulence->validate();
@@ -94,44 +106,7 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        coupling.evolve(runTime);
-
-        if (ib.active())
-        {
-            ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::ib);
-            ib.update(rho, U, coupling.gravity());   // g - a(t) when shaken
-        }
-
-        {
-            ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::fluid);
-            #include "pimpleLoop.H"
-        }
-
-        if (ib.active())
-        {
-            ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::ib);
-            // the viscosity over the whole mesh only for a load that reads it
-            ib.computeLoads
-            (
-                rho, U, p,
-                ib.needsStress() ? mixture.mu()() : volScalarField::null(),
-                g.value()
-            );
-            Info<< "ekijoka: IB slip " << ib.slip() << " m/s" << endl;
-        }
-
-        {
-            ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::guards);
-            coupling.checkStep();   // a broken step stops here, unwritten
-        }
-        {
-            ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::output);
-            runTime.write();
-            coupling.write(runTime);
-        }
-
-        runTime.printExecutionTime(Info);
-        coupling.endStep();
+        #include "coupledTimeStep.H"
     }
 
     coupling.end();

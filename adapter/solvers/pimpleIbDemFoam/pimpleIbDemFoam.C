@@ -18,9 +18,10 @@ Description
     rAU/rho and the fluid density rho of transportProperties, and the loads
     carry the buoyancy -rho V g (createIbFields.H).
 
-    Each time step: set the step (whole DEM steps) -> couple -> locate the
-    particles' cells (IB) -> PIMPLE loop with direct forcing -> particle
-    loads (IB) -> write.
+    The coupling is shared with interIbDemFoam (../include):
+    createCoupling.H builds it, coupledTimeStep.H is one time step: couple
+    -> locate the particles' cells (IB) -> PIMPLE loop with direct forcing
+    -> particle loads (IB, this folder's ibLoads.H) -> guards -> write.
 
 Usage
     pimpleIbDemFoam [-parallel]; constant/sceneProperties declares fluid
@@ -78,37 +79,7 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        coupling.evolve(runTime);
-
-        if (ib.active())
-        {
-            ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::ib);
-            ib.update(rhoIb(), U, scene.g());
-        }
-
-        {
-            ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::fluid);
-            #include "pimpleLoop.H"
-        }
-
-        if (ib.active())
-        {
-            ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::ib);
-            #include "ibLoads.H"
-        }
-
-        {
-            ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::guards);
-            coupling.checkStep();   // a broken step stops here, unwritten
-        }
-        {
-            ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::output);
-            runTime.write();
-            coupling.write(runTime);
-        }
-
-        runTime.printExecutionTime(Info);
-        coupling.endStep();
+        #include "coupledTimeStep.H"
     }
 
     coupling.end();

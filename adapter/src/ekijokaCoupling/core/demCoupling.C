@@ -406,6 +406,16 @@ void Foam::ekijoka::demCoupling::weighNewParticles()
 void Foam::ekijoka::demCoupling::attach(immersedBoundary& ib)
 {
     ib_ = &ib;
+    if (ib.solidMixture() && scene_.fluid() != sceneProperties::waterAir)
+    {
+        inputError
+        (
+            dictFile_, "immersedBoundary.solidMixture",
+            "needs a fluid whose density the pressure step takes from a field "
+            "(interIbDemFoam); pimpleIbDemFoam's single phase has one density",
+            "remove solidMixture, or run fluid waterAir (interIbDemFoam)"
+        );
+    }
     if (!active_) return;
     // the load's sums over the ranks go by particle, where the exchange
     // has put them

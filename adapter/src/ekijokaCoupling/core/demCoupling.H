@@ -291,7 +291,9 @@ public:
 
         const fileName& dictFile() const { return dictFile_; }
 
-        //- The IB whose loads go to the particles at each coupling step
+        //- The IB whose loads go to the particles at each coupling step;
+        //  refuses an IB option the scene's fluid cannot do (solidMixture
+        //  without waterAir)
         void attach(immersedBoundary& ib);
 
         //- Refuse a fixed CFD step that is not a whole number of DEM steps
