@@ -199,3 +199,107 @@ def test_start_time_without_a_liggghts_restart_is_refused(tmp_path, foam_env):
     lines = error_lines(proc)
     assert proc.returncode != 0 and len(lines) == 1, lines
     assert "system/controlDict: startFrom:" in lines[0] and "no LIGGGHTS restart" in lines[0]
+
+
+# --- the last good state of a run a guard stopped ----------------------------------------
+
+def history_deck():
+    """Two grains stacked on the floor at their resting overlaps (m g/k with each
+    other, 2 m g/k with the floor), the upper one moving sideways: it rolls and slides on
+    the lower one, which rolls on the floor, so the springs of both contacts carry load
+    (the lower one's tangential history with the floor, the pair's with each other).
+    A third grain falls free beside them and passes the speed bound at a known step.
+    The restart convention of the README."""
+    walls = "".join(f"fix {n} all wall/gran model hooke/stiffness tangential history primitive type 1 {p} "
+                    "absolute_damping on\n"
+                    for n, p in (("floor", "yplane 0.0"), ("top", f"yplane {H}"),
+                                 ("left", "xplane 0.0"), ("right", f"xplane {W}")))
+    return f"""variable restart index 0
+atom_style granular
+atom_modify map array
+boundary f f p
+newton off
+communicate single vel yes
+units si
+if "${{restart}} == 1" then "jump SELF restarted"
+region box block 0 {W} 0 {H} 0 {T} units box
+create_box 1 box
+create_atoms 1 single 0.03 {R - 1.6e-5} {T / 2} units box
+create_atoms 1 single 0.03 {3 * R - 2.4e-5} {T / 2} units box
+create_atoms 1 single 0.07 0.045 {T / 2} units box
+set atom * diameter {D} density 2000
+group top id 2
+velocity top set 0.05 0 0 units box
+group falling id 3
+velocity falling set 0 {-FALL_V0} 0 units box
+jump SELF settings
+label restarted
+read_restart ${{restartFile}}
+label settings
+neighbor 0.001 bin
+neigh_modify delay 0
+fix kn all property/global kn peratomtypepair 1 1.0e4
+fix kt all property/global kt peratomtypepair 1 2.5e3
+fix cn all property/global gamman_abs peratomtypepair 1 0.5
+fix ct all property/global gammat_abs peratomtypepair 1 0.25
+fix mu all property/global coefficientFriction peratomtypepair 1 0.5
+pair_style gran model hooke/stiffness tangential history absolute_damping on
+pair_coeff * *
+timestep 1e-5
+fix gravi all gravity 9.81 vector 0 -1 0
+""" + walls + DECK_FOOTER
+
+
+# the falling grain's speed 0.1 + g t passes the bound between t = 0.019 (0.286 m/s) and
+# 0.020 (0.296): the guard stops step 20 and writes step 19 as the last good state
+FALL_V0, TRIP_BOUND, END_HISTORY = 0.1, 0.1 + 9.81 * 0.0195, 0.04
+
+
+def grains_in_still_water(root, bound):
+    """No immersed boundary (coupling none): the grains' motion is the DEM's alone, so the
+    restarted run can only differ from the unstopped one by the DEM state it restarts from."""
+    props = f'deck "DEM/in.liggghts";\nguards {{ maxVelocity {bound!r}; }}\n'
+    return BoxCase(root, hi=(W, H, T), cells=(9, 6, 1), g=(0.0, -9.81, 0.0), empty_z=True, sigma=0.0,
+                   deck=history_deck(), dem_properties=props, end_time=END_HISTORY,
+                   write_control="timeStep", write_interval=10, delta_t=1e-3,
+                   decomposition=(2, 1, 1)).write()
+
+
+@pytest.mark.parametrize("nprocs", [1, 2], ids=["1rank", "2ranks"])
+def test_run_stopped_by_a_guard_resumes_with_its_contact_history(tmp_path, foam_env, nprocs):
+    """The last good state a guard writes carries LIGGGHTS's contact history of that step
+    (pair and wall springs), not the broken step's: the bound raised, the run resumed from
+    it ends where the run never stopped ends, on 1 and 2 ranks. Positions, velocities and
+    angular velocities to 1e-10 relative (measured 2026-12-23: the same doubles; with the
+    broken step's history, as before, 1.1e-5, 7.0e-4 and 1.3e-2 on 1 rank)."""
+    full = grains_in_still_water(tmp_path / "full", 5.0)
+    run_solver(full.root, foam_env, nprocs=nprocs)
+    case = grains_in_still_water(tmp_path / "stopped", TRIP_BOUND)
+    proc = run_solver(case.root, foam_env, nprocs=nprocs, check=False)
+    lines = error_lines(proc)
+    assert proc.returncode != 0 and len(lines) == 1, lines
+    assert "run stopped at step 20" in lines[0] and "written to 0.019/" in lines[0], lines[0]
+    props = case.root / "constant/demProperties"
+    props.write_text(props.read_text().replace(repr(TRIP_BOUND), "5.0"))
+    ctrl = case.root / "system/controlDict"
+    ctrl.write_text(ctrl.read_text().replace("startFrom startTime", "startFrom latestTime"))
+    cmd = ["mpirun", "-np", str(nprocs), "interIbDemFoam", "-parallel"] if nprocs > 1 else ["interIbDemFoam"]
+    again = run(cmd, case.root, foam_env)
+    assert "ekijoka: restart from t = 0.019" in again.stdout
+
+    def state(c):
+        h = ekijoka.read_particles(c.root / "postProcessing/particles.csv")
+        assert h.times[-1] == pytest.approx(END_HISTORY)
+        rows = h.at(h.times[-1])
+        order = np.argsort(rows["id"])
+        return [np.column_stack([rows[k][order] for k in keys])
+                for keys in ("xyz", ("vx", "vy", "vz"), ("wx", "wy", "wz"))]
+
+    x_full, v_full, w_full = state(full)
+    x_res, v_res, w_res = state(case)
+    # the upper grain still touches the lower one (its spring carries load at the end)
+    assert np.linalg.norm(x_full[1] - x_full[0]) < D
+    dx, dv, dw = relative(x_res, x_full), relative(v_res, v_full), relative(w_res, w_full)
+    print(f"resumed from the last good state: positions {dx:.2e}, velocities {dv:.2e}, "
+          f"angular velocities {dw:.2e} (relative)")
+    assert dx < 1e-10 and dv < 1e-10 and dw < 1e-10

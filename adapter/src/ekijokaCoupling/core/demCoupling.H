@@ -99,6 +99,10 @@ class demCoupling
         std::vector<double> demPosition, demVelocity, demOmega;
         //- exchange local: the tags of those arrays (this rank's atoms)
         std::vector<int> demIds;
+        //- This rank's atoms' per-atom fix state (contact histories of
+        //  pairs and walls, liggghtsDriver::fixState), for the last good
+        //  state's LIGGGHTS restart
+        std::vector<double> demFixState;
         immersedBoundary::carriedState ib;
     };
 
@@ -249,6 +253,10 @@ class demCoupling
 
             //- Restore it after the DEM is set up on a restart
             void restoreState();
+
+            //- Set the DEM's per-atom fix state (contact histories) back to
+            //  the state's (collective)
+            void rewindFixState(const snapshot& state);
 
             //- Write a state as the time timeName (collective); rewind: set
             //  the DEM back to the state's particles first

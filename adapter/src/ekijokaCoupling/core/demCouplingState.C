@@ -129,6 +129,7 @@ void Foam::ekijoka::demCoupling::takeState(snapshot& s) const
             s.demPosition = dem_->local("x");
             s.demVelocity = dem_->local("v");
             s.demOmega = dem_->local("omega");
+            s.demFixState = dem_->fixState();
         }
     }
     else if
@@ -143,8 +144,29 @@ void Foam::ekijoka::demCoupling::takeState(snapshot& s) const
         s.demVelocity = dem_->gather("v");
         s.demOmega = dem_->gather("omega");
         couplingTraffic::add(5*sizeof(double)*s.demOmega.size());
+        // this rank's atoms only (a rewind gathers it)
+        s.demFixState = dem_->fixState();
     }
     if (ib_) ib_->saveState(s.ib);
+}
+
+
+void Foam::ekijoka::demCoupling::rewindFixState(const snapshot& state)
+{
+    // every rank's atoms to every rank (a particle may have changed rank in
+    // LIGGGHTS since the good step): each sets those it holds now
+    const List<scalarField> all(allRanks(state.demFixState));
+    bool set = true;
+    forAll(all, proci)
+    {
+        set = dem_->setFixState(toStd(all[proci])) && set;
+    }
+    if (!set)
+    {
+        WarningInFunction
+            << "the deck's fixes changed since the last good step: its LIGGGHTS"
+            << " restart keeps the contact history of the broken step" << endl;
+    }
 }
 
 
@@ -173,6 +195,7 @@ void Foam::ekijoka::demCoupling::writeState
             dem_->setLocal("omega", tags, toStd(w[proci]));
         }
         dem_->command("reset_timestep " + std::to_string(state.demStep));
+        rewindFixState(state);
     }
     else if (rewind && state.demPosition.size() == 3*size_t(dem_->maxTag()))
     {
@@ -180,6 +203,7 @@ void Foam::ekijoka::demCoupling::writeState
         dem_->scatter("v", state.demVelocity);
         dem_->scatter("omega", state.demOmega);
         dem_->command("reset_timestep " + std::to_string(state.demStep));
+        rewindFixState(state);
     }
     dem_->writeRestart(dir/"liggghts.restart");
 

@@ -4,7 +4,11 @@
 #include "lammps.h"
 #include "modify.h"
 #include "atom.h"
+#include "fix.h"
 #include "fix_gravity.h"
+#include "comm.h"
+#include "force.h"
+#include "pair.h"
 #include "update.h"
 #include "domain.h"
 #include "fix_property_global.h"
@@ -13,6 +17,7 @@
 #include "Pstream.H"
 #include "scalarList.H"
 #include "labelList.H"
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -289,6 +294,105 @@ double** perAtomVector(LAMMPS_NS::Atom* atom, const char* name)
 }
 
 } // End anonymous namespace
+
+
+namespace
+{
+
+// The fixes whose per-atom state write_restart stores, in the fix list's
+// order
+std::vector<LAMMPS_NS::Fix*> restartFixes(LAMMPS_NS::LAMMPS* lmp)
+{
+    std::vector<LAMMPS_NS::Fix*> fixes;
+    for (int i = 0; i < lmp->modify->nfix; ++i)
+    {
+        if (lmp->modify->fix[i]->restart_peratom)
+        {
+            fixes.push_back(lmp->modify->fix[i]);
+        }
+    }
+    return fixes;
+}
+
+
+// During a run the pair contact history lives in the neighbour list; its
+// fix holds the per-atom copy that a restart writes and an exchange packs.
+// Bring that copy up to date as write_restart does (setup_pre_exchange:
+// only if the pair has computed since the last copy)
+void historyToAtoms
+(
+    LAMMPS_NS::LAMMPS* lmp,
+    const std::vector<LAMMPS_NS::Fix*>& fixes
+)
+{
+    // before the first set-up there is no neighbour list (and the fix's
+    // arrays hold all there is)
+    const LAMMPS_NS::Pair* pair = lmp->force->pair;
+    if (!pair || !pair->list) return;
+    for (LAMMPS_NS::Fix* f : fixes)
+    {
+        if (std::string(f->style) == "contacthistory") f->setup_pre_exchange();
+    }
+}
+
+} // End anonymous namespace
+
+
+std::vector<double> Foam::ekijoka::liggghtsDriver::fixState() const
+{
+    auto* lmp = static_cast<LAMMPS_NS::LAMMPS*>(lmp_);
+    const std::vector<LAMMPS_NS::Fix*> fixes = restartFixes(lmp);
+    historyToAtoms(lmp, fixes);
+    const LAMMPS_NS::Atom& atom = *lmp->atom;
+    // the number of fixes, then per atom: tag, and per fix the count and
+    // the values of its pack_exchange (the state an atom carries to
+    // another rank)
+    std::vector<double> state{double(fixes.size())};
+    state.reserve(atom.nlocal*(1 + 8*fixes.size()));
+    std::vector<double> buf;
+    for (int i = 0; i < atom.nlocal; ++i)
+    {
+        state.push_back(atom.tag[i]);
+        for (LAMMPS_NS::Fix* f : fixes)
+        {
+            // size_restart bounds it (the restart's record is the same
+            // values plus a count); the exchange's bound, for any other fix
+            const size_t bound = size_t
+            (
+                std::max(f->size_restart(i), lmp->comm->maxexchange_fix)
+            ) + 16;
+            if (buf.size() < bound) buf.resize(bound);
+            const int n = f->pack_exchange(i, buf.data());
+            state.push_back(n);
+            state.insert(state.end(), buf.begin(), buf.begin() + n);
+        }
+    }
+    return state;
+}
+
+
+bool Foam::ekijoka::liggghtsDriver::setFixState(std::vector<double> state)
+{
+    auto* lmp = static_cast<LAMMPS_NS::LAMMPS*>(lmp_);
+    const std::vector<LAMMPS_NS::Fix*> fixes = restartFixes(lmp);
+    if (state.empty() || size_t(state[0]) != fixes.size()) return false;
+    // the atoms not in the state (inserted since) keep their own history,
+    // and write_restart then takes the arrays as set here
+    historyToAtoms(lmp, fixes);
+    LAMMPS_NS::Atom& atom = *lmp->atom;
+    for (size_t k = 1; k < state.size();)
+    {
+        const int m = atom.map(int(state[k++]));
+        const bool mine = (m >= 0 && m < atom.nlocal);
+        for (LAMMPS_NS::Fix* f : fixes)
+        {
+            const size_t n = size_t(state[k++]);
+            if (mine) f->unpack_exchange(m, &state[k]);
+            k += n;
+        }
+    }
+    return true;
+}
 
 
 std::vector<int> Foam::ekijoka::liggghtsDriver::localTags() const

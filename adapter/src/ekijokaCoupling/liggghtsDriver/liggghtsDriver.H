@@ -127,6 +127,19 @@ public:
             const std::vector<double>& values
         );
 
+        //- The per-atom state of the fixes whose per-atom state a restart
+        //  keeps (restart_peratom: the contact history of the pairs and of
+        //  the walls, the coupling's per-atom properties), for this rank's
+        //  atoms (no communication): the pair history is first copied from
+        //  the neighbour list to the atoms, as write_restart does (which
+        //  changes no result: the next reneighbouring copies it again)
+        std::vector<double> fixState() const;
+
+        //- Set a fixState (of any rank) back in the atoms this rank holds;
+        //  the next writeRestart writes it. The atoms not in it keep
+        //  theirs. False (nothing set) if the deck's fixes have changed.
+        bool setFixState(std::vector<double> state);
+
         //- write_restart, keeping each atom's force and torque: it moves
         //  atoms to the rank whose sub-box holds them, and a moved atom
         //  would start the next run ("pre no") without its forces
