@@ -15,10 +15,11 @@ Description
     explicit momentum advection, a vofAdvection method's continuity term,
     the solid's viscosity), alphaEqnSubCycle.H (VoF/: a vofAdvection method
     instead of MULES) and alphaControls.H (finiteVolume's
-    cfdTools/general/include: the keys such a method needs). All their
-    options off, they are upstream's text. pimpleLoop.H is interFoam.C's
-    PIMPLE loop unchanged. The scene (constant/sceneProperties) says which
-    parts run; without particles the solver is interFoam step for step.
+    cfdTools/general/include: the keys such a method needs). With the IB and
+    those options off they compute what upstream's do (the alpha fragments
+    run upstream's text). pimpleLoop.H is interFoam.C's PIMPLE loop
+    unchanged. The scene (constant/sceneProperties) says which parts run;
+    without particles the solver is interFoam step for step.
 
     The coupling is shared with pimpleIbDemFoam (../include):
     createCoupling.H builds it, coupledTimeStep.H is one time step: couple
