@@ -99,6 +99,10 @@ class demCoupling
         std::vector<double> demPosition, demVelocity, demOmega;
         //- exchange local: the tags of those arrays (this rank's atoms)
         std::vector<int> demIds;
+        //- This rank's atoms' per-atom fix state (contact histories of
+        //  pairs and walls, liggghtsDriver::fixState), for the last good
+        //  state's LIGGGHTS restart
+        std::vector<double> demFixState;
         immersedBoundary::carriedState ib;
     };
 
@@ -250,6 +254,10 @@ class demCoupling
             //- Restore it after the DEM is set up on a restart
             void restoreState();
 
+            //- Set the DEM's per-atom fix state (contact histories) back to
+            //  the state's (collective)
+            void rewindFixState(const snapshot& state);
+
             //- Write a state as the time timeName (collective); rewind: set
             //  the DEM back to the state's particles first
             void writeState
@@ -291,7 +299,9 @@ public:
 
         const fileName& dictFile() const { return dictFile_; }
 
-        //- The IB whose loads go to the particles at each coupling step
+        //- The IB whose loads go to the particles at each coupling step;
+        //  refuses an IB option the scene's fluid cannot do (solidMixture
+        //  without waterAir)
         void attach(immersedBoundary& ib);
 
         //- Refuse a fixed CFD step that is not a whole number of DEM steps
