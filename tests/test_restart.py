@@ -31,11 +31,30 @@ CLEAR = (0.02, 0.068)
 CUT = (0.02, 0.045)
 
 
+# the decks' neighbour lists, contact model and gravity (after a restart too)
+CONTACTS = """neighbor 0.001 bin
+neigh_modify delay 0
+fix kn all property/global kn peratomtypepair 1 1.0e4
+fix kt all property/global kt peratomtypepair 1 2.5e3
+fix cn all property/global gamman_abs peratomtypepair 1 0.5
+fix ct all property/global gammat_abs peratomtypepair 1 0.25
+fix mu all property/global coefficientFriction peratomtypepair 1 0.5
+pair_style gran model hooke/stiffness tangential history absolute_damping on
+pair_coeff * *
+timestep 1e-5
+fix gravi all gravity 9.81 vector 0 -1 0"""
+
+
+def box_walls():
+    """The tank's four primitive walls, with their own tangential history."""
+    return "".join(f"fix {n} all wall/gran model hooke/stiffness tangential history primitive type 1 {p} "
+                   "absolute_damping on\n"
+                   for n, p in (("floor", "yplane 0.0"), ("top", f"yplane {H}"),
+                                ("left", "xplane 0.0"), ("right", f"xplane {W}")))
+
+
 def restart_deck(xs=CLEAR):
-    walls = "".join(f"fix {n} all wall/gran model hooke/stiffness tangential history primitive type 1 {p} "
-                    "absolute_damping on\n"
-                    for n, p in (("floor", "yplane 0.0"), ("top", f"yplane {H}"),
-                                 ("left", "xplane 0.0"), ("right", f"xplane {W}")))
+    walls = box_walls()
     return f"""variable restart index 0
 atom_style granular
 atom_modify map array
@@ -55,17 +74,7 @@ jump SELF settings
 label restarted
 read_restart ${{restartFile}}
 label settings
-neighbor 0.001 bin
-neigh_modify delay 0
-fix kn all property/global kn peratomtypepair 1 1.0e4
-fix kt all property/global kt peratomtypepair 1 2.5e3
-fix cn all property/global gamman_abs peratomtypepair 1 0.5
-fix ct all property/global gammat_abs peratomtypepair 1 0.25
-fix mu all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hooke/stiffness tangential history absolute_damping on
-pair_coeff * *
-timestep 1e-5
-fix gravi all gravity 9.81 vector 0 -1 0
+{CONTACTS}
 """ + walls + DECK_FOOTER
 
 
@@ -210,10 +219,7 @@ def history_deck():
     (the lower one's tangential history with the floor, the pair's with each other).
     A third grain falls free beside them and passes the speed bound at a known step.
     The restart convention of the README."""
-    walls = "".join(f"fix {n} all wall/gran model hooke/stiffness tangential history primitive type 1 {p} "
-                    "absolute_damping on\n"
-                    for n, p in (("floor", "yplane 0.0"), ("top", f"yplane {H}"),
-                                 ("left", "xplane 0.0"), ("right", f"xplane {W}")))
+    walls = box_walls()
     return f"""variable restart index 0
 atom_style granular
 atom_modify map array
@@ -236,17 +242,7 @@ jump SELF settings
 label restarted
 read_restart ${{restartFile}}
 label settings
-neighbor 0.001 bin
-neigh_modify delay 0
-fix kn all property/global kn peratomtypepair 1 1.0e4
-fix kt all property/global kt peratomtypepair 1 2.5e3
-fix cn all property/global gamman_abs peratomtypepair 1 0.5
-fix ct all property/global gammat_abs peratomtypepair 1 0.25
-fix mu all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hooke/stiffness tangential history absolute_damping on
-pair_coeff * *
-timestep 1e-5
-fix gravi all gravity 9.81 vector 0 -1 0
+{CONTACTS}
 """ + walls + DECK_FOOTER
 
 
