@@ -53,8 +53,8 @@ def box_walls():
                                 ("left", "xplane 0.0"), ("right", f"xplane {W}")))
 
 
-def restart_deck(xs=CLEAR):
-    walls = box_walls()
+def deck_head():
+    """The decks' first lines: a restarted run jumps past the box and its grains."""
     return f"""variable restart index 0
 atom_style granular
 atom_modify map array
@@ -65,7 +65,12 @@ units si
 if "${{restart}} == 1" then "jump SELF restarted"
 region box block 0 {W} 0 {H} 0 {T} units box
 create_box 1 box
-create_atoms 1 single {xs[0]} {R + 0.0005} {T / 2} units box
+"""
+
+
+def restart_deck(xs=CLEAR):
+    walls = box_walls()
+    return deck_head() + f"""create_atoms 1 single {xs[0]} {R + 0.0005} {T / 2} units box
 create_atoms 1 single {xs[1]} 0.03 {T / 2} units box
 set atom 1 diameter {D} density 2000
 set atom 2 diameter {D} density 500
@@ -220,17 +225,7 @@ def history_deck():
     A third grain falls free beside them and passes the speed bound at a known step.
     The restart convention of the README."""
     walls = box_walls()
-    return f"""variable restart index 0
-atom_style granular
-atom_modify map array
-boundary f f p
-newton off
-communicate single vel yes
-units si
-if "${{restart}} == 1" then "jump SELF restarted"
-region box block 0 {W} 0 {H} 0 {T} units box
-create_box 1 box
-create_atoms 1 single 0.03 {R - 1.6e-5} {T / 2} units box
+    return deck_head() + f"""create_atoms 1 single 0.03 {R - 1.6e-5} {T / 2} units box
 create_atoms 1 single 0.03 {3 * R - 2.4e-5} {T / 2} units box
 create_atoms 1 single 0.07 0.045 {T / 2} units box
 set atom * diameter {D} density 2000
