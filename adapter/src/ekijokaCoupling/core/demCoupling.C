@@ -442,6 +442,7 @@ void Foam::ekijoka::demCoupling::attach(immersedBoundary& ib)
     if (ib.virtualMassDensity() > 0)
     {
         attachVirtualMass(ib.virtualMassDensity());
+        warnLightParticles(ib.referenceDensity());
     }
     restartState_.clear();
     localise();

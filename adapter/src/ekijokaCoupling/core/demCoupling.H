@@ -208,6 +208,10 @@ class demCoupling
         //- Virtual mass: LIGGGHTS integrates rho + addedDensity
         void attachVirtualMass(const scalar addedDensity);
 
+        //- Say so when the lightest particle integrates less than twice the
+        //  fluid's density with its virtual mass (explicit coupling unstable)
+        void warnLightParticles(const scalar referenceDensity) const;
+
         //- Loads summed over ranks, for output
         void totalLoads(vectorField& force, vectorField& torque) const;
 

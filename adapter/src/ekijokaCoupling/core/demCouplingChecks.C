@@ -537,3 +537,32 @@ Foam::string Foam::ekijoka::demCoupling::checkParticles
     }
     return string();
 }
+
+
+void Foam::ekijoka::demCoupling::warnLightParticles
+(
+    const scalar referenceDensity
+) const
+{
+    // The coupling is explicit: the fluid's load answers the particle's last
+    // step. LIGGGHTS integrates rho + C_V rho_f and gets C_V rho_f a back,
+    // lagged. Measured: a sphere of SG 0.5 with C_V 1.5 (2.0 rho_f in all)
+    // is stable, and so are grains (3.65); the spheres of a light rigid body
+    // of overlapping spheres, whose mass is spread over their sum (280 kg/m^3
+    // for the liquefaction scene's pipe of SG 0.5), blew up with C_V 1 (1.28)
+    // and 0.3 (0.58) and held with C_V 2 (2.28)
+    scalar lightest = GREAT;
+    forAll(cloud_.density, i) lightest = min(lightest, cloud_.density[i]);
+    reduce(lightest, minOp<scalar>());
+    if (lightest == GREAT) return;
+    const scalar integrated = (lightest + addedDensity_)/referenceDensity;
+    if (integrated >= 2) return;
+    const scalar needed = 2 - lightest/referenceDensity;
+    Info<< "ekijoka: warning: the lightest particle (" << lightest
+        << " kg/m^3) integrates " << integrated << " times referenceDensity "
+        << "with its virtual mass, under the 2 at which light particles were "
+        << "seen stable; fix: immersedBoundary { virtualMass "
+        << std::ceil(10*needed)/10 << "; } (or more) in " << dictFile_
+        << endl;
+}
+

@@ -127,6 +127,9 @@ public:
             return active_ ? load_->virtualMass()*load_->referenceDensity() : 0;
         }
 
+        //- The fluid density of the virtual mass (referenceDensity)
+        scalar referenceDensity() const { return load_->referenceDensity(); }
+
         //- The particles moved: find their cells, phiS and forcing cells.
         //  A particle new to the run (at the start, or inserted; not on a
         //  restart) takes its own fluid along: the cells inside it get its

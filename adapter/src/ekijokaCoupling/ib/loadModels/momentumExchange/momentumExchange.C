@@ -114,8 +114,14 @@ void Foam::ekijoka::loadModels::momentumExchange::stepLoad
         // density rhoP = mixRatio rho: the forcing acts on it as mixRatio f
         const scalar ratio = solid_.mixRatio(i);
         const vector fb = -phiS[c]*rho[c]*V[c]*g;
-        const vector fc = -ratio*f[c]*V[c] + fb;
-        F[k] += fc - fb;
+        const vector fc = -ratio*f[c]*V[c];
+        F[k] += fc;
+        // no torque from the buoyancy: pressure on a sphere points through its
+        // centre, so any hydrostatic field has none about it. The cells' sum
+        // r x fb is not zero where touching or overlapping particles share the
+        // ramp (a cell goes to its nearest particle only): in a rigid body of
+        // overlapping spheres it gave a static body a spurious torque of 0.4 of
+        // its buoyancy times its radius
         T[k] += r ^ fc;
         buoyancy[k] += fb;
         solidVolume[k] += phiS[c]*V[c];

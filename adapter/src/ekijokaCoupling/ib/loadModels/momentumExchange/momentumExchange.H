@@ -8,10 +8,12 @@ Description
     of the fluid momentum inside the particle, and the weight of that fluid
     (Kempe & Froehlich 2012),
 
-        F = -sum f V + d/dt sum phiS rho u V - sum phiS rho g V
-        T = the same with r x
+        F = -sum f V + d/dt sum phiS rho u V - sum phiS rho g V,
+        T = -sum r x f V + d/dt sum r x phiS rho u V
 
-    over the near cells of each particle. The inner momentum, weighted by
+    over the near cells of each particle (r from its centre; the buoyancy has
+    no torque about a sphere's centre, and its cells' share would give one
+    where particles share the ramp: left out). The inner momentum, weighted by
     phiS (solidFraction.H), keeps light particles stable. The weight term
     is scaled by V_p / sum(phiS V) per particle: a cell takes the ramp of
     its nearest particle only, so where the ramps of touching particles
