@@ -14,10 +14,16 @@ G_2D = sqrt(3) (kn + kt) / 4.
 Square lattice: the x contacts only slide (Delta_t = gamma L / 2), the y ones too
 (-gamma L / 2); per disk one of each over L^2: G_2D = kt / 2 (no kn: a square network of
 central springs has no shear stiffness)."""
+import subprocess
+from pathlib import Path
+
 import numpy as np
 import pytest
 
+from ekijoka.analysis.liquefaction import bed_surface
 from ekijoka.analysis.shear_modulus import find_contacts, shear_modulus
+from ekijoka.cases import clone_case
+from ekijoka.readers.dump import read_dump
 
 KN, KT, R, THICK = 100.0, 25.0, 0.001, 0.0025
 # the disks overlap by a millionth of L so that they touch; the moduli then differ from
@@ -82,3 +88,42 @@ def test_contacts_are_the_overlapping_pairs():
     x = np.array([0.0, 0.0019, 0.0045])
     i, j = find_contacts(x, np.zeros(3), np.full(3, R))
     assert list(zip(i, j)) == [(0, 1)]
+
+
+def run_liggghts(env, cwd, deck, **var):
+    args = ["liggghts", "-in", deck, "-log", f"{deck}.log"]
+    for k, v in var.items():
+        args += ["-var", k, str(v)]
+    proc = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
+    return (Path(cwd) / f"{deck}.log").read_text()
+
+
+def test_liggghts_simple_shear_of_a_deposited_bed_gives_the_same_modulus(tmp_path, foam_env):
+    """A bed of 240 grains in a 40 mm container, deposited by the scene's own deck (as
+    the loose bed, deposition friction 0.8), sheared by LIGGGHTS alone
+    (DEM/in.shear: the window's outside carried through gamma = 1e-4, the inside relaxed
+    by damped dynamics, G from LIGGGHTS's own pair stress) and by the stiffness matrix on
+    the relaxed bed (DEM/shear.dump, 10 digits): the same window, the same G.
+    Measured (2026-12-24): LIGGGHTS 6,561 Pa, the matrix 6,699 (+2.1 %; 83 grains in
+    the window, no rattlers). The tolerance, 10 %: what the matrix leaves out (the
+    preload's terms, contacts that slide, LIGGGHTS's half-branch stresses on the window's
+    edge) is a few per cent on the scene's full beds (docs/validation.md)."""
+    case = clone_case("liquefaction", tmp_path / "scene")
+    dem = case / "DEM"
+    subprocess.run(["ekijoka", "grains", str(dem / "grains.in"), "--number", "240", "--width", "0.04",
+                    "--diameter", "0.0018", "0.0022"], env=foam_env, check=True, capture_output=True)
+    run_liggghts(foam_env, case, "DEM/in.deposit", friction=0.8, width=0.04, height=0.032)
+    frame = read_dump(dem / "bed.dump")[-1]
+    surface = bed_surface(frame, 0.04)
+    window = (0.01, 0.03, 0.1 * surface, 0.75 * surface)
+    log = run_liggghts(foam_env, case, "DEM/in.shear", width=0.04, x0=window[0], x1=window[1],
+                       y0=window[2], y1=window[3], gamma=1e-4)
+    value = {w[1]: float(w[2]) for w in (l.split() for l in log.splitlines()) if w[:1] == ["shear:"]}
+    area = (window[1] - window[0]) * (window[3] - window[2])
+    G_liggghts = (value["after"] - value["before"]) / (value["gamma"] * area * THICK)
+    relaxed = read_dump(dem / "shear.dump")[-1]
+    G, info = shear_modulus(relaxed["x"], relaxed["y"], relaxed["radius"], window, KN, KT, THICK)
+    print(f"G: LIGGGHTS {G_liggghts:.0f} Pa, matrix {G:.0f} Pa, {info}")
+    assert G_liggghts > 1000      # a rigid deposit: the order of the scene's (5.6 kPa)
+    assert G == pytest.approx(G_liggghts, rel=0.10)
