@@ -1,6 +1,7 @@
 """What a shaken bed of the liquefaction scene measured: the excess pore pressure at the
-piezometers, the effective stress of the layers around them, r_u, the settlement, and the
-bed's constrained modulus and drainage time (`ekijoka liquefaction`)."""
+piezometers, the effective stress of the layers around them, r_u, the settlement, the
+bed's constrained modulus and drainage time, and its core's shear modulus and shear-wave
+speed (shear_modulus.py) (`ekijoka liquefaction`)."""
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -149,6 +150,7 @@ class BedRecord:
     contacts: np.ndarray = None  # mean contacts per grain in the core, at surface_t
     overburden: np.ndarray = None  # (time, depth) buoyant weight above the piezometer now
                                    # over that at rest (the grains settle past it)
+    stiffness: dict = None      # the core's G and V_s at surface_t (shear_modulus.bed_stiffness)
 
     @property
     def r_u(self):
@@ -243,10 +245,21 @@ def measure_bed(case, name=None, permeability=None):
                           * 4 * frame["radius"] / (3 * thick)).sum() for y in heights]) * g / width
     above = np.array([weight_above(f) for f in frames]) / sigma_v0_dem
     overburden = np.column_stack([np.interp(t, times, above[:, j]) for j in range(len(heights))])
+    # the core's small-strain shear modulus, in the window of `coordination`
+    from . import shear_modulus as _shear
+    kn, kt = _shear.contact_springs(case / "DEM/contacts.in")
+    stiffness = _shear.bed_stiffness(frames, times, (0.25 * width, 0.75 * width, 0.1 * surface0, 0.75 * surface0),
+                                     kn, kt, rho_s_by_id, rho_f)
     drain = drainage(case, solid_fraction, c, R.mean(), mu, surface0, shaking.frequency, rho_f, g,
                      k=permeability, load_ratio=float(np.mean(sigma_v0_dem / sigma_v0_fluid)))
+    # the water moves with the grains below Biot's frequency: against the bed's first
+    # shear mode, a quarter wavelength over its height, at rest
+    k = drain["k"] if drain else gebart_hexagonal(c**2 * solid_fraction, c * R.mean())
+    stiffness["biot_frequency"] = _shear.biot_frequency(1 - stiffness["phi"][max(k0, 0)], mu, rho_f, k)
+    stiffness["first_mode"] = stiffness["V_s"][max(k0, 0)] / (4 * surface0)
     return BedRecord(name, shaking, t, heights, surface0 - heights, u_e, sigma_v, sigma_v0_fluid,
-                     sigma_v0_dem, times, surface, solid_fraction, drain, case, contacts, overburden)
+                     sigma_v0_dem, times, surface, solid_fraction, drain, case, contacts, overburden,
+                     stiffness)
 
 
 def drainage(case, solid_fraction, c, radius, mu, height, frequency, rho_f=RHO_W, g=G, k=None,

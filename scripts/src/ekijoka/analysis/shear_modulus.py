@@ -148,3 +148,45 @@ def saturated_density(r, rho_s, window, thickness, rho_w):
     x0, x1, y0, y1 = window
     phi = (4 / 3 * np.pi * r**3).sum() / ((x1 - x0) * (y1 - y0) * thickness)
     return rho_w + ((rho_s - rho_w) * 4 / 3 * np.pi * r**3).sum() / ((x1 - x0) * (y1 - y0) * thickness), phi
+
+
+def contact_springs(contacts_in):
+    """(kn, kt) [N/m] of a deck's `fix ... property/global kn|kt peratomtypepair 1 K`
+    lines (DEM/contacts.in: one grain type)."""
+    from pathlib import Path
+
+    springs = {}
+    for line in Path(contacts_in).read_text().splitlines():
+        w = line.split("#")[0].split()
+        # fix ID GROUP property/global NAME peratomtypepair 1 VALUE
+        if len(w) == 8 and w[3] == "property/global" and w[4] in ("kn", "kt") and w[5] == "peratomtypepair":
+            springs[w[4]] = float(w[7])
+    if set(springs) != {"kn", "kt"}:
+        raise EkijokaError(f"{contacts_in}: no 'fix ... property/global kn|kt peratomtypepair 1 K' "
+                           "lines (one grain type); fix: the deck's contacts")
+    return springs["kn"], springs["kt"]
+
+
+def bed_stiffness(frames, times, window, kn, kt, rho_by_id, rho_w):
+    """Per frame of a bed: G [Pa], V_s [m/s], rho_sat and the details, in a dict of arrays
+    (t, G, V_s, rho_sat, phi, the share of the window's grains dropped as rattlers, the
+    non-affine displacement's rms over the affine's across a diameter)."""
+    x0, x1, y0, y1 = window
+    rows = []
+    for t, f in zip(times, frames):
+        x, y, r = f["x"], f["y"], f["radius"]
+        thickness = f.hi[2] - f.lo[2]
+        G, info = shear_modulus(x, y, r, window, kn, kt, thickness)
+        inside = (x > x0) & (x < x1) & (y > y0) & (y < y1)
+        rho_s = np.array([rho_by_id[int(i)] for i in f["id"][inside]])
+        rho_sat, phi = saturated_density(r[inside], rho_s, window, thickness, rho_w)
+        rows.append((t, G, np.sqrt(max(G, 0.0) / rho_sat), rho_sat, phi, info["rattlers"] / info["grains"],
+                     info["nonaffine"]))
+    keys = ("t", "G", "V_s", "rho_sat", "phi", "rattlers", "nonaffine")
+    return {k: np.array(v) for k, v in zip(keys, zip(*rows))}
+
+
+def biot_frequency(porosity, mu, rho_w, k):
+    """Biot's characteristic frequency [Hz], n mu / (2 pi rho_w k): below it the pore
+    water moves with the skeleton (Biot 1956, J. Acoust. Soc. Am. 28:168)."""
+    return porosity * mu / (2 * np.pi * rho_w * k)

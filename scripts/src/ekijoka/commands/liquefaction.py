@@ -3,7 +3,10 @@ itself when it is one bed): RUN/liquefaction.csv (bed, time, depth, u_excess,
 sigma_v_eff, r_u, ...), the goal table (printed, and RUN/liquefaction.md) and plots/:
 liquefaction_ru.png (r_u and sigma'_v / sigma'_v0 against time at each depth, with the
 shaking), liquefaction_settlement.png, liquefaction_reconsolidation.png and
-liquefaction_frames.png. The goal table ends with each bed's drainage: Terzaghi's
+liquefaction_frames.png; RUN/stiffness.csv (bed, time, G, V_s, rho_sat, contacts per
+grain, ...: the core's small-strain shear modulus at each dumped time, ekijoka.analysis.
+shear_modulus). The goal table ends with each bed's V_s before, at the end of the
+shaking and at the end of the run, and its drainage: Terzaghi's
 c_v = k M / (s mu) from the constrained modulus measured on the DEM bed and the
 permeability measured on it (BED/permeability/, else Gebart's estimate), and the time
 constant of the excess pressure's decay after the shaking against Terzaghi's one-way
@@ -51,6 +54,33 @@ def write_csv(records, out):
                              f"{rec.sigma_v[i, j]:.4f},{rec.sigma_v0_fluid[j]:.4f},{rec.sigma_v0_dem[j]:.4f},"
                              f"{rec.r_u[i, j]:.5f},{rec.stress_ratio[i, j]:.5f},{a[i]:.5f}")
     Path(out).write_text("\n".join(lines) + "\n")
+
+
+def write_stiffness_csv(records, out):
+    lines = ["bed,time,G,V_s,rho_sat,solid_volume_fraction,coordination,rattler_share,nonaffine"]
+    for rec in records:
+        st = rec.stiffness
+        for k, t in enumerate(st["t"]):
+            z = rec.contacts[k] if rec.contacts is not None else np.nan
+            lines.append(f"{rec.name},{t:.5f},{st['G'][k]:.2f},{st['V_s'][k]:.4f},{st['rho_sat'][k]:.1f},"
+                         f"{st['phi'][k]:.4f},{z:.3f},{st['rattlers'][k]:.3f},{st['nonaffine'][k]:.3f}")
+    Path(out).write_text("\n".join(lines) + "\n")
+
+
+def stiffness_line(rec):
+    """V_s and G before the shaking, at its end and at the run's end, and the lowest."""
+    st, sh = rec.stiffness, rec.shaking
+    t = st["t"]
+    before = int(np.flatnonzero(t <= sh.start)[-1]) if (t <= sh.start).any() else 0
+    end = int(np.flatnonzero(t <= sh.end + 1e-9)[-1])
+    during = (t > sh.start) & (t <= sh.end + 1e-9)
+    low = int(np.argmin(np.where(during, st["G"], np.inf))) if during.any() else end
+    at = lambda k: f"{st['V_s'][k]:.2f} m/s (G {st['G'][k] / 1e3:.2f} kPa) at {t[k]:.2f} s"    # noqa: E731
+    return (f"{rec.name}: shear-wave speed of the core, V_s = sqrt(G / rho_sat) (rho_sat "
+            f"{st['rho_sat'][before]:.0f} kg/m^3): {at(before)} before the shaking, {at(low)} at its lowest, "
+            f"{at(end)} at its end, {at(len(t) - 1)} at the run's end ({st['V_s'][-1] / st['V_s'][before]:.2f} "
+            f"of before); the pore water moves with the grains: the bed's first shear mode, V_s / 4H = "
+            f"{st['first_mode']:.0f} Hz, is below Biot's frequency, {st['biot_frequency']:.0f} Hz")
 
 
 def goals(rec):
@@ -105,6 +135,8 @@ def goal_table(records, decays):
             ends = ", ".join(f"{w:.3f}" for w in rec.overburden[-1])
             out.append(f"\n{rec.name}: w, the buoyant weight above each piezometer over that at rest "
                        f"(grains settle past it), at {rec.t[-1]:.2f} s: {ends} (deepest first)")
+        if rec.stiffness is not None:
+            out.append(stiffness_line(rec))
         d = rec.drainage
         if d is None:
             out.append(f"\n{rec.name}: no modulus test (DEM/modulus.dump): drainage time not estimated")
@@ -159,17 +191,21 @@ def plot_ru(records, out):
 def plot_settlement(records, out):
     import matplotlib.pyplot as plt
 
-    fig, (ax, az) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    fig, (ax, az, av) = plt.subplots(3, 1, figsize=(7, 8.5), sharex=True)
     for rec in records:
         ax.plot(rec.surface_t, (rec.surface[0] - rec.surface) * 1e3, label=rec.name)
         if rec.contacts is not None:
             az.plot(rec.surface_t, rec.contacts, label=rec.name)
+        if rec.stiffness is not None:
+            av.plot(rec.stiffness["t"], rec.stiffness["V_s"], label=rec.name)
     s = records[0].shaking
-    for a in (ax, az):
+    av.set(xlabel="time [s]", ylabel="V_s = sqrt(G / rho_sat) [m/s] (core)")
+    av.legend(fontsize=7)
+    for a in (ax, az, av):
         a.axvspan(s.start, s.end, color="0.9", label="shaking")
     az.axhline(3, color="k", lw=0.6, ls="--", label="rigid above (frictional disks)")
     ax.set(ylabel="settlement of the surface [mm]")
-    az.set(xlabel="time [s]", ylabel="contacts per grain (core)")
+    az.set(ylabel="contacts per grain (core)")
     ax.legend()
     az.legend(fontsize=7)
     fig.tight_layout()
@@ -401,6 +437,7 @@ def run(args):
         k = permeability.get(b.name, _liquefaction.measured_permeability(b))
         records.append(_liquefaction.measure_bed(b, name=b.name if b != run_dir else None, permeability=k))
     write_csv(records, run_dir / "liquefaction.csv")
+    write_stiffness_csv(records, run_dir / "stiffness.csv")
     # each bed's decay after the shaking, fitted once for the table and the plot
     decays = {rec.name: _liquefaction.reconsolidation(rec) for rec in records}
     table = goal_table(records, decays)
@@ -422,4 +459,5 @@ def run(args):
             md.write("\n" + lines + "\n")
         plot_structures(records, bodies, plots / "liquefaction_structures.png")
         print(f"ekijoka: {run_dir / 'structures.csv'}, {plots}/liquefaction_structures.png")
-    print(f"ekijoka: {run_dir / 'liquefaction.csv'}, {run_dir / 'liquefaction.md'}, {plots}/liquefaction_*.png")
+    print(f"ekijoka: {run_dir / 'liquefaction.csv'}, {run_dir / 'stiffness.csv'}, {run_dir / 'liquefaction.md'}, "
+          f"{plots}/liquefaction_*.png")
