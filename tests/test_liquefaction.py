@@ -109,6 +109,13 @@ def test_saturated_bed_at_rest_stays_hydrostatic(tmp_path, foam_env):
     by_overlap = _liquefaction.coordination(frame, width, rec.surface[0])
     print("contacts per grain", by_liggghts, by_overlap)
     assert 3 < by_liggghts < 5 and abs(by_overlap - by_liggghts) < 0.05
+    # and its core's shear modulus holds at rest (to 1 %: the dump's 10 digits find the
+    # same contacts each time), that of a rigid skeleton: a few kPa, as the scene's beds
+    # (5.8 and 11.3 kPa, docs/validation.md) and the order of a triangular lattice's
+    # sqrt(3) (kn + kt) / (4 t) = 21.7 kPa
+    G = rec.stiffness["G"]
+    print("G", G, "V_s", rec.stiffness["V_s"])
+    assert 2e3 < G.min() and G.max() < 2.2e4 and np.ptp(G) < 0.01 * G.mean()
 
 
 def test_shaken_loose_bed_raises_r_u_above_0_8(tmp_path, foam_env):
