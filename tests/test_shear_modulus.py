@@ -105,7 +105,7 @@ def test_liggghts_simple_shear_of_a_deposited_bed_gives_the_same_modulus(tmp_pat
     (DEM/in.shear: the window's outside carried through gamma = 1e-4, the inside relaxed
     by damped dynamics, G from LIGGGHTS's own pair stress) and by the stiffness matrix on
     the relaxed bed (DEM/shear.dump, 10 digits): the same window, the same G.
-    Measured (2026-12-24): LIGGGHTS 6,561 Pa, the matrix 6,699 (+2.1 %; 83 grains in
+    Measured (2026-12-24): LIGGGHTS 6,561 Pa, the matrix 6,632 (+1.1 %; 83 grains in
     the window, no rattlers). The tolerance, 10 %: what the matrix leaves out (the
     preload's terms, contacts that slide, LIGGGHTS's half-branch stresses on the window's
     edge) is a few per cent on the scene's full beds (docs/validation.md)."""

@@ -10,10 +10,14 @@ Method: the linear stiffness of the contact network under a small simple shear.
   per-grain count (c_contacts) checks the count (`contact_count_agreement`).
 - Stiffness: each contact is a normal spring kn and a tangential spring kt at its contact
   point (the deck's DEM/contacts.in), 3 degrees of freedom per disk (x, y and the
-  rotation, scaled by the mean radius so all are lengths). All contacts are taken to
-  stick: a small-strain modulus is the elastic one, before any contact slides. The terms
-  of the preload (the contact forces turning with the contacts) are left out: relative
-  to the springs' they are the overlap over the diameter, below 1 %.
+  rotation, scaled by the mean radius so all are lengths), and the preload's geometric
+  term: a normal force F = kn x overlap turns with its contact, a stiffness -F/L across
+  it (L the centres' distance). Small against kn and kt (F/L about 0.2 N/m) but not for
+  the soft non-affine modes: on the loose bed it lowers G by 3 % and brings it to
+  LIGGGHTS's own shear (tests/test_shear_modulus.py, docs/validation.md). Left out: the
+  tangential preload (the springs' history is not dumped) and the stress of the preload
+  along the moved branches (relative size overlap / diameter, 0.2 %). All contacts are
+  taken to stick: a small-strain modulus is the elastic one, before any contact slides.
 - Shear: the affine simple shear u_x = gamma y (with the continuum's spin, -gamma/2, for
   the rotations) of a window of the bed's core: the grains outside it follow it exactly,
   the grains inside relax (the non-affine part w: K_ff w = -f_affine). A vertically
@@ -93,9 +97,10 @@ def remove_rattlers(inside, i, j):
 
 
 def _contact_matrices(xs, ys, rs, i, j, scale):
-    """Per contact its unit normal n (i to j), tangent t, and the rows B_n, B_t (6 each:
-    u_i, v_i, phi_i, u_j, v_j, phi_j; phi = rotation x scale) with Delta_n = B_n q,
-    Delta_t = B_t q the relative displacement of the contact points of j to i."""
+    """Per contact its unit normal n (i to j), tangent t, and the rows B_n, B_t, B_c (6
+    each: u_i, v_i, phi_i, u_j, v_j, phi_j; phi = rotation x scale) with Delta_n = B_n q,
+    Delta_t = B_t q the relative displacement of the contact points of j to i, and B_c q
+    that of the centres across n (which turns n); and L."""
     dx, dy = xs[j] - xs[i], ys[j] - ys[i]
     L = np.hypot(dx, dy)
     n = np.column_stack([dx / L, dy / L])
@@ -104,21 +109,27 @@ def _contact_matrices(xs, ys, rs, i, j, scale):
     Bn = np.column_stack([-n[:, 0], -n[:, 1], z, n[:, 0], n[:, 1], z])
     # the rotations move the contact points R_i theta_i t (of i) and -R_j theta_j t (of j)
     Bt = np.column_stack([-t[:, 0], -t[:, 1], -rs[i] / scale, t[:, 0], t[:, 1], -rs[j] / scale])
-    return n, t, Bn, Bt
+    Bc = np.column_stack([-t[:, 0], -t[:, 1], z, t[:, 0], t[:, 1], z])
+    return n, t, Bn, Bt, Bc, L
 
 
 def _relaxed_shear(xs, ys, rs, free, i, j, kn, kt, area, gamma=1e-4):
     """Impose the affine shear, relax the free grains, return (G_2D [N/m], the non-affine
     displacement's rms over the affine's across one diameter)."""
     scale = rs.mean()
-    n, t, Bn, Bt = _contact_matrices(xs, ys, rs, i, j, scale)
+    n, t, Bn, Bt, Bc, L = _contact_matrices(xs, ys, rs, i, j, scale)
+    # the preload's turning: -F/L across the contact (a compressed pair turned sideways
+    # pushes its grains further aside)
+    kg = -kn * np.clip(rs[i] + rs[j] - L, 0, None) / L
     dof = np.column_stack([3 * i, 3 * i + 1, 3 * i + 2, 3 * j, 3 * j + 1, 3 * j + 2])
     q = np.column_stack([gamma * ys, np.zeros_like(ys), np.full_like(ys, -gamma / 2 * scale)]).ravel()
     fdof = np.flatnonzero(np.repeat(free, 3))
     where = np.full(3 * len(xs), -1)
     where[fdof] = np.arange(len(fdof))
-    # K_ff and the affine force on the free degrees of freedom: sum of kn Bn^T Bn + kt Bt^T Bt
-    Kc = kn * Bn[:, :, None] * Bn[:, None, :] + kt * Bt[:, :, None] * Bt[:, None, :]
+    # K_ff and the affine force on the free degrees of freedom: the sum over the contacts
+    # of kn Bn^T Bn + kt Bt^T Bt + kg Bc^T Bc
+    Kc = (kn * Bn[:, :, None] * Bn[:, None, :] + kt * Bt[:, :, None] * Bt[:, None, :]
+          + kg[:, None, None] * Bc[:, :, None] * Bc[:, None, :])
     f = np.zeros(len(fdof))
     K = np.zeros((len(fdof), len(fdof)))
     loc = where[dof]
@@ -131,8 +142,8 @@ def _relaxed_shear(xs, ys, rs, free, i, j, kn, kt, area, gamma=1e-4):
             np.add.at(K, (loc[both, a], loc[both, b]), Kc[both, a, b])
     w = np.linalg.solve(K + TIKHONOV * kn * np.eye(len(fdof)), -f) if len(fdof) else f
     q[fdof] += w
-    dn, dt = np.einsum("ca,ca->c", Bn, q[dof]), np.einsum("ca,ca->c", Bt, q[dof])
-    F = kn * dn[:, None] * n + kt * dt[:, None] * t          # force on i, minus that on j
+    dn, dt, dc = (np.einsum("ca,ca->c", B, q[dof]) for B in (Bn, Bt, Bc))
+    F = kn * dn[:, None] * n + (kt * dt + kg * dc)[:, None] * t     # force on i, minus that on j
     # Love-Weber over the free grains: (contact point - centre) x force on the grain;
     # i's point is +R_i n with force +F, j's -R_j n with force -F: both R n x F
     arm = rs[i] * free[i] + rs[j] * free[j]
