@@ -16,7 +16,10 @@ Method: the linear stiffness of the contact network under a small simple shear.
   the soft non-affine modes: on the loose bed it lowers G by 3 % and brings it to
   LIGGGHTS's own shear (tests/test_shear_modulus.py, docs/validation.md). Left out: the
   tangential preload (the springs' history is not dumped) and the stress of the preload
-  along the moved branches (relative size overlap / diameter, 0.2 %). All contacts are
+  along the moved branches (relative size overlap / diameter, 0.2 %). A frame in motion
+  (a shaken bed) is no equilibrium of its preload, which then makes floppy modes unstable:
+  where K is not positive definite (no Cholesky factor) the springs alone are used and
+  the frame says so. All contacts are
   taken to stick: a small-strain modulus is the elastic one, before any contact slides.
 - Shear: the affine simple shear u_x = gamma y (with the continuum's spin, -gamma/2, for
   the rotations) of a window of the bed's core: the grains outside it follow it exactly,
@@ -60,7 +63,8 @@ def find_contacts(x, y, r):
 
 def shear_modulus(x, y, r, window, kn, kt, thickness):
     """G [Pa] of the grains with centres in window (x0, x1, y0, y1) under simple shear,
-    those outside following it; also the details (G_2D, grains, contacts, rattlers)."""
+    those outside following it; also the details (G_2D, grains, contacts, rattlers, the
+    non-affine part, whether the preload's term was kept)."""
     x0, x1, y0, y1 = window
     inside = (x > x0) & (x < x1) & (y > y0) & (y < y1)
     if inside.sum() < 10:
@@ -76,9 +80,9 @@ def shear_modulus(x, y, r, window, kn, kt, thickness):
     # a dropped rattler's contacts go with it (it would otherwise be held like the outside)
     live = (free[i] | free[j]) & (free | ~ins)[i] & (free | ~ins)[j]
     i, j = i[live], j[live]
-    G2, w = _relaxed_shear(xs, ys, rs, free, i, j, kn, kt, area=(x1 - x0) * (y1 - y0))
+    G2, w, preload = _relaxed_shear(xs, ys, rs, free, i, j, kn, kt, area=(x1 - x0) * (y1 - y0))
     return G2 / thickness, {"G_2D": G2, "grains": int(ins.sum()), "rattlers": rattlers,
-                            "contacts": len(i), "nonaffine": w}
+                            "contacts": len(i), "nonaffine": w, "preload": preload}
 
 
 def remove_rattlers(inside, i, j):
@@ -113,9 +117,26 @@ def _contact_matrices(xs, ys, rs, i, j, scale):
     return n, t, Bn, Bt, Bc, L
 
 
+def _assemble(Kc, dof, where, q):
+    """K_ff and the affine force K q on the free degrees of freedom from the contacts'
+    6 x 6 blocks Kc (where: a degree of freedom's row among the free ones, else -1)."""
+    nf = int((where >= 0).sum())
+    K, f = np.zeros((nf, nf)), np.zeros(nf)
+    loc = where[dof]
+    fc = np.einsum("cab,cb->ca", Kc, q[dof])
+    for a in range(6):
+        ok = loc[:, a] >= 0
+        np.add.at(f, loc[ok, a], fc[ok, a])
+        for b in range(6):
+            both = ok & (loc[:, b] >= 0)
+            np.add.at(K, (loc[both, a], loc[both, b]), Kc[both, a, b])
+    return K, f
+
+
 def _relaxed_shear(xs, ys, rs, free, i, j, kn, kt, area, gamma=1e-4):
     """Impose the affine shear, relax the free grains, return (G_2D [N/m], the non-affine
-    displacement's rms over the affine's across one diameter)."""
+    displacement's rms over the affine's across one diameter, whether the preload's term
+    was kept)."""
     scale = rs.mean()
     n, t, Bn, Bt, Bc, L = _contact_matrices(xs, ys, rs, i, j, scale)
     # the preload's turning: -F/L across the contact (a compressed pair turned sideways
@@ -126,21 +147,21 @@ def _relaxed_shear(xs, ys, rs, free, i, j, kn, kt, area, gamma=1e-4):
     fdof = np.flatnonzero(np.repeat(free, 3))
     where = np.full(3 * len(xs), -1)
     where[fdof] = np.arange(len(fdof))
-    # K_ff and the affine force on the free degrees of freedom: the sum over the contacts
-    # of kn Bn^T Bn + kt Bt^T Bt + kg Bc^T Bc
-    Kc = (kn * Bn[:, :, None] * Bn[:, None, :] + kt * Bt[:, :, None] * Bt[:, None, :]
-          + kg[:, None, None] * Bc[:, :, None] * Bc[:, None, :])
-    f = np.zeros(len(fdof))
-    K = np.zeros((len(fdof), len(fdof)))
-    loc = where[dof]
-    fc = np.einsum("cab,cb->ca", Kc, q[dof])
-    for a in range(6):
-        ok = loc[:, a] >= 0
-        np.add.at(f, loc[ok, a], fc[ok, a])
-        for b in range(6):
-            both = ok & (loc[:, b] >= 0)
-            np.add.at(K, (loc[both, a], loc[both, b]), Kc[both, a, b])
-    w = np.linalg.solve(K + TIKHONOV * kn * np.eye(len(fdof)), -f) if len(fdof) else f
+    # the sum over the contacts of kn Bn^T Bn + kt Bt^T Bt (+ kg Bc^T Bc)
+    springs = kn * Bn[:, :, None] * Bn[:, None, :] + kt * Bt[:, :, None] * Bt[:, None, :]
+    turning = kg[:, None, None] * Bc[:, :, None] * Bc[:, None, :]
+    regular = TIKHONOV * kn * np.eye(len(fdof))
+    K, f = _assemble(springs + turning, dof, where, q)
+    try:
+        # a frame in motion (a shaken, liquefied bed) is no equilibrium of its preload:
+        # the turning then makes its floppy modes unstable (K indefinite), and the
+        # springs alone give its modulus
+        np.linalg.cholesky(K + regular)
+        preload = True
+    except np.linalg.LinAlgError:
+        K, f = _assemble(springs, dof, where, q)
+        kg, preload = 0 * kg, False
+    w = np.linalg.solve(K + regular, -f) if len(fdof) else f
     q[fdof] += w
     dn, dt, dc = (np.einsum("ca,ca->c", B, q[dof]) for B in (Bn, Bt, Bc))
     F = kn * dn[:, None] * n + (kt * dt + kg * dc)[:, None] * t     # force on i, minus that on j
@@ -150,7 +171,7 @@ def _relaxed_shear(xs, ys, rs, free, i, j, kn, kt, area, gamma=1e-4):
     sxy = (arm * n[:, 0] * F[:, 1]).sum() / area
     syx = (arm * n[:, 1] * F[:, 0]).sum() / area
     nonaffine = np.sqrt(np.mean(w**2)) / (gamma * 2 * scale) if len(w) else 0.0
-    return (sxy + syx) / 2 / gamma, float(nonaffine)
+    return (sxy + syx) / 2 / gamma, float(nonaffine), preload
 
 
 def saturated_density(r, rho_s, window, thickness, rho_w):
@@ -181,7 +202,8 @@ def contact_springs(contacts_in):
 def bed_stiffness(frames, times, window, kn, kt, rho_by_id, rho_w):
     """Per frame of a bed: G [Pa], V_s [m/s], rho_sat and the details, in a dict of arrays
     (t, G, V_s, rho_sat, phi, the share of the window's grains dropped as rattlers, the
-    non-affine displacement's rms over the affine's across a diameter)."""
+    non-affine displacement's rms over the affine's across a diameter, whether the
+    preload's term was kept)."""
     x0, x1, y0, y1 = window
     rows = []
     for t, f in zip(times, frames):
@@ -192,8 +214,8 @@ def bed_stiffness(frames, times, window, kn, kt, rho_by_id, rho_w):
         rho_s = np.array([rho_by_id[int(i)] for i in f["id"][inside]])
         rho_sat, phi = saturated_density(r[inside], rho_s, window, thickness, rho_w)
         rows.append((t, G, np.sqrt(max(G, 0.0) / rho_sat), rho_sat, phi, info["rattlers"] / info["grains"],
-                     info["nonaffine"]))
-    keys = ("t", "G", "V_s", "rho_sat", "phi", "rattlers", "nonaffine")
+                     info["nonaffine"], info["preload"]))
+    keys = ("t", "G", "V_s", "rho_sat", "phi", "rattlers", "nonaffine", "preload")
     return {k: np.array(v) for k, v in zip(keys, zip(*rows))}
 
 

@@ -57,13 +57,16 @@ def write_csv(records, out):
 
 
 def write_stiffness_csv(records, out):
-    lines = ["bed,time,G,V_s,rho_sat,solid_volume_fraction,coordination,rattler_share,nonaffine"]
+    # preload_term: 1 where G has the preload's geometric term, 0 where the frame (in
+    # motion) is no equilibrium of its preload and the springs alone give G
+    lines = ["bed,time,G,V_s,rho_sat,solid_volume_fraction,coordination,rattler_share,nonaffine,preload_term"]
     for rec in records:
         st = rec.stiffness
         for k, t in enumerate(st["t"]):
             z = rec.contacts[k] if rec.contacts is not None else np.nan
             lines.append(f"{rec.name},{t:.5f},{st['G'][k]:.2f},{st['V_s'][k]:.4f},{st['rho_sat'][k]:.1f},"
-                         f"{st['phi'][k]:.4f},{z:.3f},{st['rattlers'][k]:.3f},{st['nonaffine'][k]:.3f}")
+                         f"{st['phi'][k]:.4f},{z:.3f},{st['rattlers'][k]:.3f},{st['nonaffine'][k]:.3f},"
+                         f"{int(st['preload'][k])}")
     Path(out).write_text("\n".join(lines) + "\n")
 
 
