@@ -111,7 +111,7 @@ def test_saturated_bed_at_rest_stays_hydrostatic(tmp_path, foam_env):
     assert 3 < by_liggghts < 5 and abs(by_overlap - by_liggghts) < 0.05
     # and its core's shear modulus holds at rest (to 1 %: the dump's 10 digits find the
     # same contacts each time), that of a rigid skeleton: a few kPa, as the scene's beds
-    # (5.8 and 11.3 kPa, docs/validation.md) and the order of a triangular lattice's
+    # (5.7 and 11.3 kPa, docs/validation.md) and the order of a triangular lattice's
     # sqrt(3) (kn + kt) / (4 t) = 21.7 kPa
     G = rec.stiffness["G"]
     print("G", G, "V_s", rec.stiffness["V_s"])

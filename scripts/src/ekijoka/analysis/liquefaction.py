@@ -96,7 +96,7 @@ def coordination(frame, width, surface):
     moduli grow with it (effective-medium theory), and frictional disks below 3 contacts
     per grain have no rigid skeleton (isostatic limit). From LIGGGHTS's per-grain contact
     count when the dump has it (c_contacts), else from the overlaps of the positions
-    (the dump's 6 digits: about 1e-6 m across a 0.2 m box)."""
+    (the dump's 10 digits; 6 in older runs: about 1e-6 m across a 0.2 m box)."""
     x, y = frame["x"], frame["y"]
     core = (x > 0.25 * width) & (x < 0.75 * width) & (y > 0.1 * surface) & (y < 0.75 * surface)
     if "c_contacts" in frame.columns:

@@ -5,9 +5,11 @@ Method: the linear stiffness of the contact network under a small simple shear.
 
 - Contacts: every pair of grains that overlaps (a linear spring carries force exactly
   while they do). The stiffness of a hooke/stiffness contact does not depend on its
-  overlap, only on which pairs touch, so the dump's 6 digits (1e-6 m across the 0.2 m box,
-  against overlaps of 1-14 um) only blur the barely loaded pairs; LIGGGHTS's own
-  per-grain count (c_contacts) checks the count (`contact_count_agreement`).
+  overlap, only on which pairs touch. The dump's 6 digits of older runs (1e-6 m across
+  the 0.2 m box, against overlaps of 1-14 um at rest, under 1 um liquefied) find
+  LIGGGHTS's own count (c_contacts) for 99 % of the core's grains at rest, 91 %
+  liquefied, where they blur G by about 100 Pa (docs/validation.md); the shaking deck
+  now dumps 10 digits.
 - Stiffness: each contact is a normal spring kn and a tangential spring kt at its contact
   point (the deck's DEM/contacts.in), 3 degrees of freedom per disk (x, y and the
   rotation, scaled by the mean radius so all are lengths), and the preload's geometric
@@ -19,8 +21,8 @@ Method: the linear stiffness of the contact network under a small simple shear.
   along the moved branches (relative size overlap / diameter, 0.2 %). A frame in motion
   (a shaken bed) is no equilibrium of its preload, which then makes floppy modes unstable:
   where K is not positive definite (no Cholesky factor) the springs alone are used and
-  the frame says so. All contacts are
-  taken to stick: a small-strain modulus is the elastic one, before any contact slides.
+  the frame says so. All contacts are taken to stick: a small-strain modulus is the
+  elastic one, before any contact slides.
 - Shear: the affine simple shear u_x = gamma y (with the continuum's spin, -gamma/2, for
   the rotations) of a window of the bed's core: the grains outside it follow it exactly,
   the grains inside relax (the non-affine part w: K_ff w = -f_affine). A vertically
@@ -39,10 +41,10 @@ Method: the linear stiffness of the contact network under a small simple shear.
   rest of the command.
 - Density: the pore water moves with the grains in a shear wave below Biot's
   characteristic frequency f_c = n mu / (2 pi rho_w k) (Biot 1956, J. Acoust. Soc. Am.
-  28:168; n the porosity, k the permeability): with the scene's mu 0.15 Pa s and k about
-  3e-8 m^2, f_c is about 300 Hz, and the bed's first shear mode, V_s / (4 H) with H 45 mm,
-  is below 40 Hz. So the wave carries the saturated bed's bulk density, rho_sat = rho_w +
-  (rho_s - rho_w) phi, phi the spheres' volume in the window's slab A t.
+  28:168; n the porosity, k the permeability): with the scene's mu 0.15 Pa s and k
+  2-4e-8 m^2 it is 500-750 Hz, and the bed's first shear mode, V_s / (4 H) with H about
+  40 mm, is 11-17 Hz. So the wave carries the saturated bed's bulk density, rho_sat =
+  rho_w + (rho_s - rho_w) phi, phi the spheres' volume in the window's slab A t.
 
 Check: a triangular lattice of equal disks relaxes by nothing (every disk a centre of
 symmetry; with the spin the contacts' moments cancel), and its modulus is
