@@ -67,19 +67,22 @@ def test_square_lattice_shears_on_its_tangential_springs_only():
     assert abs(central["G_2D"]) < 1e-6 * KN
 
 
-def test_a_rattler_and_a_loose_chain_change_nothing():
-    """A disk touching the lattice at one point and a two-disk chain hanging from it are
-    dropped (no force in them), and the lattice's modulus stays exactly the same."""
+def test_a_chain_of_rattlers_is_dropped_link_by_link():
+    """Two neighbouring disks of the lattice taken out and two small ones (0.6 R) put in
+    their hole, a chain: the first touches the lattice and the second, the second only the
+    first. The second has one contact and goes; then the first has one and goes too."""
     x, y, r, window = triangular(12, 10)
     h = np.sqrt(3) / 2 * L
-    # a vacancy in the middle, and a smaller disk in it touching one neighbour only
-    mid = np.argmin(np.hypot(x - 6.25 * L, y - 5.5 * h))
-    x0, y0 = x[mid], y[mid]
-    x[mid], y[mid], r[mid] = x0 + 0.3 * R, y0, 0.71 * R
+    a = np.argmin(np.hypot(x - 6.25 * L, y - 5.5 * h))
+    b = np.argmin(np.hypot(x - 7.25 * L, y - 5.5 * h))
+    x0, y0 = x[a], y[a]
+    # the first 0.59 R from the left neighbour's reach, the second just touching it
+    x[a], y[a], r[a] = x0 - 0.41 * R, y0, 0.6 * R
+    x[b], y[b], r[b] = x0 + 0.78 * R, y0, 0.6 * R
     _, info = shear_modulus(x, y, r, window, KN, KT, THICK)
-    assert info["rattlers"] == 1
-    # the vacancy softens the lattice: by less than a vacancy in 120 disks could (6/120 of
-    # the contacts go, and the disks around it relax into the hole)
+    assert info["rattlers"] == 2
+    # two vacancies in 120 disks soften the lattice a little: 10 of its 360 contacts go,
+    # and the disks around the hole relax into it (0.92 of the lattice's G)
     expected = np.sqrt(3) * (KN + KT) / 4
     assert 0.85 * expected < info["G_2D"] < expected
 
