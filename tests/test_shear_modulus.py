@@ -130,3 +130,24 @@ def test_liggghts_simple_shear_of_a_deposited_bed_gives_the_same_modulus(tmp_pat
     print(f"G: LIGGGHTS {G_liggghts:.0f} Pa, matrix {G:.0f} Pa, {info}")
     assert G_liggghts > 1000      # a rigid deposit: the order of the scene's (5.6 kPa)
     assert G == pytest.approx(G_liggghts, rel=0.10)
+
+
+def test_the_summary_reads_before_lowest_and_ends():
+    """ekijoka liquefaction's stiffness line on a made-up series: G 5 kPa at rest, 100 Pa
+    at 0.6 s, 3 kPa at the shaking's end (1.2 s), 4 kPa at the run's end."""
+    from types import SimpleNamespace
+
+    from ekijoka.cases.liquefaction import Shaking
+    from ekijoka.commands.liquefaction import stiffness_line
+
+    t = np.round(np.arange(0, 1.41, 0.02), 2)
+    G = np.interp(t, [0, 0.2, 0.6, 1.2, 1.4], [5e3, 5e3, 100.0, 3e3, 4e3])
+    rho = np.full(t.size, 1700.0)
+    st = {"t": t, "G": G, "V_s": np.sqrt(G / rho), "rho_sat": rho, "first_mode": 11.0, "biot_frequency": 580.0}
+    shaking = Shaking(2.5, 10.0, 10.0, 1.0, 0.2, (1.0, 0.0, 0.0))
+    line = stiffness_line(SimpleNamespace(name="loose", stiffness=st, shaking=shaking))
+    print(line)
+    assert f"before the shaking {np.sqrt(5e3 / 1700):.2f} m/s (G 5.00 kPa, 0.20 s)" in line
+    assert "lowest while shaken 0.24 m/s (G 0.10 kPa, 0.60 s)" in line
+    assert f"at its end {np.sqrt(3e3 / 1700):.2f} m/s (G 3.00 kPa, 1.20 s)" in line
+    assert "(G 4.00 kPa, 1.40 s), 0.89 of before" in line

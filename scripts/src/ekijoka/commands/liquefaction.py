@@ -78,12 +78,13 @@ def stiffness_line(rec):
     end = int(np.flatnonzero(t <= sh.end + 1e-9)[-1])
     during = (t > sh.start) & (t <= sh.end + 1e-9)
     low = int(np.argmin(np.where(during, st["G"], np.inf))) if during.any() else end
-    at = lambda k: f"{st['V_s'][k]:.2f} m/s (G {st['G'][k] / 1e3:.2f} kPa) at {t[k]:.2f} s"    # noqa: E731
+    at = lambda k: f"{st['V_s'][k]:.2f} m/s (G {st['G'][k] / 1e3:.2f} kPa, {t[k]:.2f} s)"    # noqa: E731
     return (f"{rec.name}: shear-wave speed of the core, V_s = sqrt(G / rho_sat) (rho_sat "
-            f"{st['rho_sat'][before]:.0f} kg/m^3): {at(before)} before the shaking, {at(low)} at its lowest, "
-            f"{at(end)} at its end, {at(len(t) - 1)} at the run's end ({st['V_s'][-1] / st['V_s'][before]:.2f} "
-            f"of before); the pore water moves with the grains: the bed's first shear mode, V_s / 4H = "
-            f"{st['first_mode']:.0f} Hz, is below Biot's frequency, {st['biot_frequency']:.0f} Hz")
+            f"{st['rho_sat'][before]:.0f} kg/m^3): before the shaking {at(before)}; lowest while shaken "
+            f"{at(low)}; at its end {at(end)}; at the run's end {at(len(t) - 1)}, "
+            f"{st['V_s'][-1] / st['V_s'][before]:.2f} of before. The pore water moves with the grains: the "
+            f"bed's first shear mode, V_s / 4H = {st['first_mode']:.0f} Hz, is below Biot's frequency, "
+            f"{st['biot_frequency']:.0f} Hz")
 
 
 def goals(rec):
