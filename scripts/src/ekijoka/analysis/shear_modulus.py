@@ -211,6 +211,10 @@ def bed_stiffness(frames, times, window, kn, kt, rho_by_id, rho_w):
     for t, f in zip(times, frames):
         x, y, r = f["x"], f["y"], f["radius"]
         thickness = f.hi[2] - f.lo[2]
+        if "z" in f.columns and np.ptp(f["z"]) > 1e-3 * r.min():
+            # the disks' contacts are in the plane: spheres off it touch otherwise
+            raise EkijokaError(f"frame at t = {t:.3f} s: grains off one plane (z from {f['z'].min():.6g} to "
+                               f"{f['z'].max():.6g}); the shear modulus is for one layer of grains")
         G, info = shear_modulus(x, y, r, window, kn, kt, thickness)
         inside = (x > x0) & (x < x1) & (y > y0) & (y < y1)
         rho_s = np.array([rho_by_id[int(i)] for i in f["id"][inside]])
