@@ -151,3 +151,7 @@ def test_the_summary_reads_before_lowest_and_ends():
     assert "lowest while shaken 0.24 m/s (G 0.10 kPa, 0.60 s)" in line
     assert f"at its end {np.sqrt(3e3 / 1700):.2f} m/s (G 3.00 kPa, 1.20 s)" in line
     assert "(G 4.00 kPa, 1.40 s), 0.89 of before" in line
+    # a run stopped before the shaking says so, not a "lowest while shaken"
+    early = {k: (v[:5] if np.ndim(v) else v) for k, v in st.items()}
+    line = stiffness_line(SimpleNamespace(name="dense", stiffness=early, shaking=shaking))
+    assert "the run stops at 0.08 s, before the shaking" in line and "lowest" not in line

@@ -71,20 +71,27 @@ def write_stiffness_csv(records, out):
 
 
 def stiffness_line(rec):
-    """V_s and G before the shaking, at its end and at the run's end, and the lowest."""
+    """V_s and G before the shaking, the lowest while shaken, at the shaking's end and at
+    the run's end (what of it the run reached)."""
     st, sh = rec.stiffness, rec.shaking
     t = st["t"]
     before = int(np.flatnonzero(t <= sh.start)[-1]) if (t <= sh.start).any() else 0
-    end = int(np.flatnonzero(t <= sh.end + 1e-9)[-1])
     during = (t > sh.start) & (t <= sh.end + 1e-9)
-    low = int(np.argmin(np.where(during, st["G"], np.inf))) if during.any() else end
     at = lambda k: f"{st['V_s'][k]:.2f} m/s (G {st['G'][k] / 1e3:.2f} kPa, {t[k]:.2f} s)"    # noqa: E731
+    parts = [f"before the shaking {at(before)}"]
+    if not during.any():
+        parts.append(f"the run stops at {t[-1]:.2f} s, before the shaking")
+    else:
+        parts.append(f"lowest while shaken {at(int(np.argmin(np.where(during, st['G'], np.inf))))}")
+        if t[-1] < sh.end - 1e-9:
+            parts.append(f"the run stops while shaken, at {at(len(t) - 1)}")
+        else:
+            parts.append(f"at its end {at(int(np.flatnonzero(t <= sh.end + 1e-9)[-1]))}")
+            parts.append(f"at the run's end {at(len(t) - 1)}, {st['V_s'][-1] / st['V_s'][before]:.2f} of before")
     return (f"{rec.name}: shear-wave speed of the core, V_s = sqrt(G / rho_sat) (rho_sat "
-            f"{st['rho_sat'][before]:.0f} kg/m^3): before the shaking {at(before)}; lowest while shaken "
-            f"{at(low)}; at its end {at(end)}; at the run's end {at(len(t) - 1)}, "
-            f"{st['V_s'][-1] / st['V_s'][before]:.2f} of before. The pore water moves with the grains: the "
-            f"bed's first shear mode, V_s / 4H = {st['first_mode']:.0f} Hz, is below Biot's frequency, "
-            f"{st['biot_frequency']:.0f} Hz")
+            f"{st['rho_sat'][before]:.0f} kg/m^3): " + "; ".join(parts) + ". The pore water moves with the "
+            f"grains: the bed's first shear mode, V_s / 4H = {st['first_mode']:.0f} Hz, is below Biot's "
+            f"frequency, {st['biot_frequency']:.0f} Hz")
 
 
 def goals(rec):
