@@ -180,7 +180,12 @@ def test_blow_up_stops_the_run_and_virtual_mass_prevents_it(tmp_path, foam_env):
     v = [float(x) for x in re.search(r"demVelocity\s+1\s*\(\s*\(([^)]*)\)", state).group(1).split()]
     assert math.hypot(*v) < bound
     ok = light_particle(tmp_path / "stable", virtual_mass=True)
-    run_solver(ok.root, foam_env)
+    out = run_solver(ok.root, foam_env).stdout
+    # 300 + 1.5 x 1000 kg/m^3 is under twice the fluid's: said at the start, with the fix
+    warn = re.search(r"warning: the lightest particle \((\S+) kg/m\^3\) integrates (\S+) times.*virtualMass (\S+);", out)
+    assert warn, out[-3000:]
+    assert float(warn.group(1)) == pytest.approx(300) and float(warn.group(2)) == pytest.approx(1.8)
+    assert float(warn.group(3)) == pytest.approx(1.7)
 
 
 @pytest.mark.parametrize("dt, noted", [(1e-3, False), (2e-3, True)])

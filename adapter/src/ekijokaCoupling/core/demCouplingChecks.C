@@ -546,11 +546,12 @@ void Foam::ekijoka::demCoupling::warnLightParticles
 {
     // The coupling is explicit: the fluid's load answers the particle's last
     // step. LIGGGHTS integrates rho + C_V rho_f and gets C_V rho_f a back,
-    // lagged. Measured: a sphere of SG 0.5 with C_V 1.5 (2.0 rho_f in all)
-    // is stable, and so are grains (3.65); the spheres of a light rigid body
-    // of overlapping spheres, whose mass is spread over their sum (280 kg/m^3
-    // for the liquefaction scene's pipe of SG 0.5), blew up with C_V 1 (1.28)
-    // and 0.3 (0.58) and held with C_V 2 (2.28)
+    // lagged. Measured: grains (3.65 rho_f with C_V 1) and a sphere of SG 0.5
+    // with C_V 1.5 (2.0) hold; the spheres of a light rigid body, whose mass
+    // is spread over their sum (243 kg/m^3 for the liquefaction scene's pipe
+    // of SG 0.5), blew up with C_V 1 (1.24) and 0.3 (0.54) and held with
+    // C_V 2 (2.24). A lone disk of SG 0.3 with C_V 1.5 (1.8) ran the 40 steps
+    // of tests/test_guards.py: the bound is not sharp, hence a warning
     scalar lightest = GREAT;
     forAll(cloud_.density, i) lightest = min(lightest, cloud_.density[i]);
     reduce(lightest, minOp<scalar>());
@@ -560,8 +561,9 @@ void Foam::ekijoka::demCoupling::warnLightParticles
     const scalar needed = 2 - lightest/referenceDensity;
     Info<< "ekijoka: warning: the lightest particle (" << lightest
         << " kg/m^3) integrates " << integrated << " times referenceDensity "
-        << "with its virtual mass, under the 2 at which light particles were "
-        << "seen stable; fix: immersedBoundary { virtualMass "
+        << "with its virtual mass, under 2 (the explicit coupling of a light "
+        << "body's spheres blew up at 1.24 and held at 2.24); fix: "
+        << "immersedBoundary { virtualMass "
         << std::ceil(10*needed)/10 << "; } (or more) in " << dictFile_
         << endl;
 }
