@@ -9,6 +9,7 @@ import pytest
 
 from ekijoka import cli
 from ekijoka.bench import permeability as pm
+from ekijoka.cases import foam_file
 
 R = 1e-3                    # the DEM radius [m]
 PITCH = 2.002 * R           # the grains 0.1 % of d apart: no contact, no seam overlap by round-off
@@ -33,13 +34,11 @@ def write_bed(root):
     lines += [f"{k + 1} {float(x)!r} {float(y)!r} 0.00125 0 0 0 {R!r} 0" for k, (x, y) in enumerate(xy)]
     (root / "DEM/positions.dump").write_text("\n".join(lines) + "\n")
     (root / "DEM/in.liggghts").write_text("timestep 3.125e-5\n")
-    head = "FoamFile { version 2.0; format ascii; class dictionary; object %s; }\n"
-    (root / "constant/demProperties").write_text(head % "demProperties"
-                                                 + f"immersedBoundary {{ fluidRadiusRatio {C}; }}\n")
-    (root / "system/blockMeshDict").write_text(
-        head % "blockMeshDict" + "scale 0.001;\nvertices ((0 0 0) (40.04 0 0) (40.04 30 0) (0 30 0) "
-        "(0 0 2.5) (40.04 0 2.5) (40.04 30 2.5) (0 30 2.5));\n"
-        "blocks (hex (0 1 2 3 4 5 6 7) (160 120 1) simpleGrading (1 1 1));\n")
+    foam_file(root / "constant/demProperties", {"immersedBoundary": {"fluidRadiusRatio": C}})
+    foam_file(root / "system/blockMeshDict",
+              "scale 0.001;\nvertices ((0 0 0) (40.04 0 0) (40.04 30 0) (0 30 0) "
+              "(0 0 2.5) (40.04 0 2.5) (40.04 30 2.5) (0 30 2.5));\n"
+              "blocks (hex (0 1 2 3 4 5 6 7) (160 120 1) simpleGrading (1 1 1));\n")
     return root
 
 

@@ -11,7 +11,7 @@ import pytest
 
 from ekijoka.analysis import liquefaction as _liquefaction
 from ekijoka.cases.liquefaction import Shaking
-from ekijoka.cases import clone_case
+from ekijoka.cases import clone_case, foam_file
 
 
 WIDTH, HEIGHT, GRAINS, LEVEL = 0.04, 0.032, 240, 0.0265
@@ -23,7 +23,7 @@ def small_bed(root, env, *, bed="loose", end_time=0.06, shaking=None, nu=None, k
               piezometers=PIEZOMETERS, structures=None, write_interval=None):
     """The scene's bed folder, narrowed: blockMesh, setFields and topoSet dictionaries
     rewritten for width x height (cells of `cell`), bedProperties' grains and box, the
-    water table at `level`; then Allrun.bed. structures: the text of a
+    water table at `level`; then Allrun.bed. structures: the entries of a
     constant/structureProperties (tests/test_structures.py); write_interval: the fields'
     and particles' writes, in steps."""
     case = clone_case("liquefaction", root / "scene")
@@ -72,7 +72,7 @@ def small_bed(root, env, *, bed="loose", end_time=0.06, shaking=None, nu=None, k
         tp = run / "constant/transportProperties"
         tp.write_text(re.sub(r"(water\s*\{[^}]*nu\s+)[^;]*;", rf"\g<1>{nu};", tp.read_text()))
     if structures is not None:
-        (run / "constant/structureProperties").write_text(structures)
+        foam_file(run / "constant/structureProperties", structures)
     friction = {"loose": "0.8", "dense": "0.0"}[bed]
     proc = subprocess.run(["sh", str(case / "Allrun.bed"), friction, "-np", str(nprocs)], cwd=run, env=env,
                           capture_output=True, text=True, timeout=1800)

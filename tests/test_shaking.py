@@ -7,7 +7,6 @@ total body force (LIGGGHTS sums it in another order), so the two runs must agree
 round-off. A wrong frame force (forgotten virtual mass, wrong sign, wrong time) would
 differ at first order in a."""
 import numpy as np
-import pytest
 
 from ekijoka.cases import BoxCase, deck_header, error_lines, run_solver
 from ekijoka.readers import read_particles

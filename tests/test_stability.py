@@ -21,7 +21,6 @@ Bounds shared by every case, and why:
   step over about 600 steps);
 - no two particles, and no particle and wall, overlap by more than 5 % of the diameter
   (the issue's bound), checked every 10 DEM steps in a LIGGGHTS dump."""
-import numpy as np
 import pytest
 
 from ekijoka.analysis.boundedness import Grid, energies

@@ -19,18 +19,8 @@ RHO, G = 1000.0, 9.81
 
 def pipe(sg, centre, diameter=0.008, held=False):
     """constant/structureProperties with one filled disk (a pipe) of specific gravity sg."""
-    return f"""FoamFile {{ version 2.0; format ascii; class dictionary; object structureProperties; }}
-pipe
-{{
-    type            pipe;
-    centre          ({centre[0]} {centre[1]});
-    diameter        {diameter};
-    sphereRadius    0.001;
-    spacing         0.0008;
-    specificGravity {sg};
-    held            {str(held).lower()};
-}}
-"""
+    return {"pipe": {"type": "pipe", "centre": list(centre), "diameter": diameter, "sphereRadius": 0.001,
+                     "spacing": 0.0008, "specificGravity": sg, "held": held}}
 
 
 def body_run(tmp_path, env, sg, held=False):

@@ -85,7 +85,6 @@ public:
         void keep();
 
         word goodTimeName() const;
-        scalar goodTime() const { return goodTime_; }
         label goodIndex() const { return goodIndex_; }
 
         //- Write the kept fields (and uniform/time) into their time directory

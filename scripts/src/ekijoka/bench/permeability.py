@@ -59,6 +59,7 @@ import numpy as np
 
 from ..cases.box import foam_file, run
 from .._errors import EkijokaError
+from ..readers.dump import iter_dump, last_frame
 from ..readers.foam import read_internal_field, time_dirs
 from ..readers.particles import read_particles
 
@@ -616,11 +617,10 @@ def pour_random_bed(cell: UnitCell, root, env, seed=RANDOM_SEED) -> UnitCell:
     if proc.returncode != 0 or not dump.is_file():
         tail = "\n".join((proc.stdout + proc.stderr).splitlines()[-15:])
         raise EkijokaError(f"{root}/in.pour: the LIGGGHTS pour failed ({proc.returncode}):\n{tail}")
-    data = np.loadtxt(dump, skiprows=9, ndmin=2)
-    data = data[np.argsort(data[:, 0])]
+    xyz = last_frame(dump, columns=("id", "x", "y", "z")).rows("x", "y", "z", by_id=True)
     # LIGGGHTS wraps a centre into the box only when it rebuilds its lists: one dumped
     # a little past a face is wrapped here (create_atoms single would drop it)
-    centres = np.mod(data[:, 1:4], np.array(cell.lengths))
+    centres = np.mod(xyz, np.array(cell.lengths))
     if len(centres) != n:
         raise EkijokaError(f"{dump}: {len(centres)} spheres, {n} asked; the pour lost some (see {root}/log.pour)")
     gap = min_distance(centres, cell.lengths) / (2 * cell.radius) - 1
@@ -722,7 +722,6 @@ def read_bed_sample(beddir, window=SAMPLE_WINDOW, time=0.0, seams="disks") -> Be
     bed's in the window (phi_bed), the more so with "contact"."""
     from foamlib import FoamFile
     from ..analysis.liquefaction import _deck_value, bed_surface
-    from ..readers.dump import iter_dump
 
     if seams not in SEAMS:
         raise EkijokaError(f"--seams {seams}: unknown; valid: {', '.join(SEAMS)}")
