@@ -6,6 +6,7 @@ import re
 
 import numpy as np
 import pytest
+from foamlib import FoamFile
 
 from ekijoka.readers import read_internal_field
 from ekijoka.cases import DECK_FOOTER, BoxCase, deck_header, error_lines, run_solver
@@ -128,9 +129,11 @@ def test_particle_leaving_the_mesh_stops_with_the_last_good_state(tmp_path, foam
     """A particle thrown up at 2 m/s from z = 0.07 m in a DEM box higher than the mesh
     leaves the mesh (z = 0.1 m) at t = (2 - sqrt(4 - 2 g 0.03))/g = 0.0156 s: step 16 of
     1 ms. The run stops there; step 15 is written (fluid fields, uniform/time, the DEM
-    restart and the coupling state with the particle where free fall puts it)."""
+    restart and the coupling state with the particle where free fall puts it). The case
+    writes its fields with 6 digits: the coupling state keeps 17 all the same."""
     c = BoxCase(tmp_path / "leave", deck=one_particle(z=0.07, velocity=(0, 0, 2), box_hi=(0.1, 0.1, 0.2)),
                 end_time=0.05, write_interval=1).write()
+    FoamFile(c.root / "system/controlDict")["writePrecision"] = 6
     line = single_error(run_solver(c.root, foam_env, check=False))
     assert "run stopped at step 16 (t = 0.016 s): particle 1 left the mesh" in line
     assert "last in cell" in line and "written to 0.015/" in line
@@ -144,7 +147,8 @@ def test_particle_leaving_the_mesh_stops_with_the_last_good_state(tmp_path, foam
     num = r"([-+0-9.eE]+)"
     z = float(re.search(rf"demPosition\s+1\s*\(\s*\(\s*{num}\s+{num}\s+{num}\s*\)", state).group(3))
     t = 0.015
-    # written at full precision (17 digits), whatever the case's writePrecision
+    # written at full precision (17 digits), whatever the case's writePrecision: 6
+    # digits would miss by up to 5e-7 (z = 0.0989...)
     assert z == pytest.approx(0.07 + 2 * t - 0.5 * 9.81 * t * t, rel=1e-12)
 
 

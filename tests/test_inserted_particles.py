@@ -1,6 +1,7 @@
 """Particles that LIGGGHTS inserts during the run, and tags with gaps (issue 15, item 3):
 they take part as the particles created at the start do."""
 import numpy as np
+import pytest
 
 from ekijoka.readers import read_particles
 from ekijoka.cases import BoxCase, deck_header, run_solver
@@ -81,3 +82,41 @@ def test_a_deleted_tag_leaves_the_others_as_they_were(tmp_path, foam_env):
         print(tg, vg[-1], vr[-1])
         assert vr[-1] < -0.01                    # they move
         assert np.abs(vg - vr).max() < 1e-9 * abs(vr[-1])
+
+
+@pytest.mark.parametrize("nprocs", [1, 2], ids=["1rank", "2ranks"])
+def test_a_particle_lost_mid_run_leaves_the_others_going(tmp_path, foam_env, nprocs):
+    """A sphere thrown down through the floor of LIGGGHTS's box (which stops 5 cells above
+    the mesh's floor; `thermo_modify lost ignore`) is deleted by LIGGGHTS mid-run, its tag
+    leaving a gap (on 2 ranks on rank 0, the others on both): the run goes on with the
+    other two, their densities their own, and they settle near where they do in a run
+    where it never was (measured 5 % and 15 % of their speed at the end, 1 and 2 ranks
+    alike: it stirred the liquid for the 5 ms it was there; 25 % allowed, a check that the
+    run goes on sanely, not an exact one)."""
+    a, c, lost = (4 * H, 6 * H, 11 * H), (8.5 * H, 6 * H, 10 * H), (4 * H, 9.5 * H, 5.6 * H)
+    floor, end = 5 * H, 40 * DT
+
+    def run_with(centres, extra=""):
+        make = "".join("create_atoms 1 single %r %r %r units box\n" % p for p in centres)
+        deck = deck_header((0, 0, floor), (12 * H, 12 * H, 16 * H), dt=DT / 10, kn=10.0, kt=2.5,
+                           gamman=0.01, gammat=0.005) + make \
+            + f"set group all diameter {D!r} density {RHO_S!r}\n" + extra \
+            + "thermo_modify lost ignore norm no\n" + COUPLING
+        case = BoxCase(tmp_path / f"n{len(centres)}", hi=(12 * H, 12 * H, 16 * H), cells=(12, 12, 16),
+                       deck=deck, delta_t=DT, end_time=end, write_interval=5 * DT, single_phase=True,
+                       nu=NU, dem_properties=IB, decomposition=(2, 1, 1)).write()
+        run_solver(case.root, foam_env, solver="pimpleIbDemFoam", nprocs=nprocs)
+        return read_particles(case.root / "postProcessing/particles.csv")
+
+    three = run_with((a, c, lost), "group down id 3\nvelocity down set 0 0 -0.3 units box\n")
+    two = run_with((a, c))
+    gone = three.trajectory(3)
+    print("particle 3 last written at t =", gone["time"][-1], "z =", gone["z"][-1])
+    assert gone["time"][-1] < end / 2 and gone["z"][-1] < floor          # lost on its way out
+    last = three.at(three.times[-1])
+    assert three.times[-1] == pytest.approx(end) and sorted(last["id"]) == [1, 2]
+    assert np.allclose(last["density"], RHO_S) and np.all(np.isfinite(last["vz"]))
+    for tag in (1, 2):
+        v3, v2 = three.trajectory(tag)["vz"][-1], two.trajectory(tag)["vz"][-1]
+        print(tag, "vz with the lost one", v3, "without", v2)
+        assert v2 < -0.01 and abs(v3 - v2) < 0.25 * abs(v2)
