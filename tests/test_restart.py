@@ -177,6 +177,8 @@ def test_killed_run_resumes_like_the_unkilled_one(tmp_path, foam_env, nprocs):
 
     again = run(script, case.root, foam_env)
     assert "resuming interIbDemFoam from t = 0.04" in again.stdout
+    # the run's progress reaches the terminal (runEkijoka's withProgress), not only the log
+    assert "ekijoka: progress: t = 0.06 s of 0.06 s (100" in again.stdout, again.stdout[-2000:]
     assert not (top / "0.05").exists()
     assert "ekijoka: restart from t = 0.04" in (case.root / "log.interIbDemFoam").read_text()
     x_full, v_full = final_state(full)
@@ -184,6 +186,26 @@ def test_killed_run_resumes_like_the_unkilled_one(tmp_path, foam_env, nprocs):
     dx, dv = relative(x_res, x_full), relative(v_res, v_full)
     print(f"killed and resumed on {nprocs} rank(s): positions {dx:.2e}, velocities {dv:.2e}")
     assert dx < 1e-8 and dv < 1e-8
+
+
+def test_run_killed_before_its_first_whole_time_runs_again(tmp_path, foam_env):
+    """Killed before any time was written whole (a log without End, the first time
+    directory cut short): running the case again runs the solver again from the start
+    (runApplication alone would call it already run and the case would go on with
+    nothing), and ends as the run never killed does."""
+    full = tank(tmp_path / "full", END)
+    run_solver(full.root, foam_env)
+    case = tank(tmp_path / "killed", END)
+    run(["blockMesh"], case.root, foam_env)
+    (case.root / "log.interIbDemFoam").write_text("Starting time loop\n\nTime = 0.001\n")
+    shutil.copytree(case.root / "0", case.root / "0.02")     # fields, no coupling state
+    again = run(["sh", "-c", RUN_EKIJOKA.format(n=1)], case.root, foam_env)
+    assert "no time to resume from: running interIbDemFoam again from the start" in again.stdout
+    assert (case.root / "0.02/uniform/ekijokaCoupling").is_file()      # 0.02 written again, whole
+    assert "\nEnd\n" in (case.root / "log.interIbDemFoam").read_text()
+    x_full, v_full = final_state(full)
+    x_run, v_run = final_state(case)
+    assert relative(x_run, x_full) < 1e-12 and relative(v_run, v_full) < 1e-12
 
 
 def test_restart_needs_the_deck_convention(tmp_path, foam_env):
