@@ -14,6 +14,7 @@ import time
 
 import numpy as np
 import pytest
+from foamlib import FoamFile
 
 import ekijoka
 from ekijoka.cases import DECK_FOOTER, BoxCase, error_lines, run, run_solver
@@ -91,9 +92,8 @@ def tank(root, end, xs=CLEAR):
 
 
 def continue_to(case, end, env, nprocs):
-    ctrl = case.root / "system/controlDict"
-    ctrl.write_text(ctrl.read_text().replace("startFrom startTime", "startFrom latestTime")
-                    .replace(f"endTime {STOP!r}", f"endTime {end!r}"))
+    with FoamFile(case.root / "system/controlDict") as ctrl:
+        ctrl["startFrom"], ctrl["endTime"] = "latestTime", end
     cmd = ["mpirun", "-np", str(nprocs), "interIbDemFoam", "-parallel"] if nprocs > 1 else ["interIbDemFoam"]
     return run(cmd, case.root, env)
 
@@ -214,8 +214,7 @@ def test_restart_needs_the_deck_convention(tmp_path, foam_env):
     run_solver(case.root, foam_env)
     deck = case.root / "DEM/in.liggghts"
     deck.write_text(deck.read_text().replace('if "${restart} == 1" then "jump SELF restarted"\n', ""))
-    ctrl = case.root / "system/controlDict"
-    ctrl.write_text(ctrl.read_text().replace("startFrom startTime", "startFrom latestTime"))
+    FoamFile(case.root / "system/controlDict")["startFrom"] = "latestTime"
     proc = run(["interIbDemFoam"], case.root, foam_env, check=False)
     lines = error_lines(proc)
     assert proc.returncode != 0 and len(lines) == 1, lines
@@ -227,8 +226,7 @@ def test_start_time_without_a_liggghts_restart_is_refused(tmp_path, foam_env):
     with the particles of t = 0 under a fluid of t = 0.02."""
     case = tank(tmp_path / "copied", STOP)
     shutil.copytree(case.root / "0", case.root / "0.02")
-    ctrl = case.root / "system/controlDict"
-    ctrl.write_text(ctrl.read_text().replace("startFrom startTime", "startFrom latestTime"))
+    FoamFile(case.root / "system/controlDict")["startFrom"] = "latestTime"
     run_solver_only = run
     run_solver_only(["blockMesh"], case.root, foam_env)
     proc = run_solver_only(["interIbDemFoam"], case.root, foam_env, check=False)
@@ -292,10 +290,8 @@ def test_run_stopped_by_a_guard_resumes_with_its_contact_history(tmp_path, foam_
     lines = error_lines(proc)
     assert proc.returncode != 0 and len(lines) == 1, lines
     assert "run stopped at step 20" in lines[0] and "written to 0.019/" in lines[0], lines[0]
-    props = case.root / "constant/demProperties"
-    props.write_text(props.read_text().replace(repr(TRIP_BOUND), "5.0"))
-    ctrl = case.root / "system/controlDict"
-    ctrl.write_text(ctrl.read_text().replace("startFrom startTime", "startFrom latestTime"))
+    FoamFile(case.root / "constant/demProperties")["guards", "maxVelocity"] = 5.0
+    FoamFile(case.root / "system/controlDict")["startFrom"] = "latestTime"
     cmd = ["mpirun", "-np", str(nprocs), "interIbDemFoam", "-parallel"] if nprocs > 1 else ["interIbDemFoam"]
     again = run(cmd, case.root, foam_env)
     assert "ekijoka: restart from t = 0.019" in again.stdout
