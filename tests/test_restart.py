@@ -14,6 +14,7 @@ import time
 
 import numpy as np
 import pytest
+from foamlib import FoamFile
 
 import ekijoka
 from ekijoka.cases import DECK_FOOTER, BoxCase, error_lines, run, run_solver
@@ -91,9 +92,8 @@ def tank(root, end, xs=CLEAR):
 
 
 def continue_to(case, end, env, nprocs):
-    ctrl = case.root / "system/controlDict"
-    ctrl.write_text(ctrl.read_text().replace("startFrom startTime", "startFrom latestTime")
-                    .replace(f"endTime {STOP!r}", f"endTime {end!r}"))
+    with FoamFile(case.root / "system/controlDict") as ctrl:
+        ctrl["startFrom"], ctrl["endTime"] = "latestTime", end
     cmd = ["mpirun", "-np", str(nprocs), "interIbDemFoam", "-parallel"] if nprocs > 1 else ["interIbDemFoam"]
     return run(cmd, case.root, env)
 
@@ -177,6 +177,8 @@ def test_killed_run_resumes_like_the_unkilled_one(tmp_path, foam_env, nprocs):
 
     again = run(script, case.root, foam_env)
     assert "resuming interIbDemFoam from t = 0.04" in again.stdout
+    # the run's progress reaches the terminal (runEkijoka's withProgress), not only the log
+    assert "ekijoka: progress: t = 0.06 s of 0.06 s (100" in again.stdout, again.stdout[-2000:]
     assert not (top / "0.05").exists()
     assert "ekijoka: restart from t = 0.04" in (case.root / "log.interIbDemFoam").read_text()
     x_full, v_full = final_state(full)
@@ -186,14 +188,33 @@ def test_killed_run_resumes_like_the_unkilled_one(tmp_path, foam_env, nprocs):
     assert dx < 1e-8 and dv < 1e-8
 
 
+def test_run_killed_before_its_first_whole_time_runs_again(tmp_path, foam_env):
+    """Killed before any time was written whole (a log without End, the first time
+    directory cut short): running the case again runs the solver again from the start
+    (runApplication alone would call it already run and the case would go on with
+    nothing), and ends as the run never killed does."""
+    full = tank(tmp_path / "full", END)
+    run_solver(full.root, foam_env)
+    case = tank(tmp_path / "killed", END)
+    run(["blockMesh"], case.root, foam_env)
+    (case.root / "log.interIbDemFoam").write_text("Starting time loop\n\nTime = 0.001\n")
+    shutil.copytree(case.root / "0", case.root / "0.02")     # fields, no coupling state
+    again = run(["sh", "-c", RUN_EKIJOKA.format(n=1)], case.root, foam_env)
+    assert "no time to resume from: running interIbDemFoam again from the start" in again.stdout
+    assert (case.root / "0.02/uniform/ekijokaCoupling").is_file()      # 0.02 written again, whole
+    assert "\nEnd\n" in (case.root / "log.interIbDemFoam").read_text()
+    x_full, v_full = final_state(full)
+    x_run, v_run = final_state(case)
+    assert relative(x_run, x_full) < 1e-12 and relative(v_run, v_full) < 1e-12
+
+
 def test_restart_needs_the_deck_convention(tmp_path, foam_env):
     """A deck that creates its particles again on a restart is refused, with the fix."""
     case = tank(tmp_path / "plain", STOP)
     run_solver(case.root, foam_env)
     deck = case.root / "DEM/in.liggghts"
     deck.write_text(deck.read_text().replace('if "${restart} == 1" then "jump SELF restarted"\n', ""))
-    ctrl = case.root / "system/controlDict"
-    ctrl.write_text(ctrl.read_text().replace("startFrom startTime", "startFrom latestTime"))
+    FoamFile(case.root / "system/controlDict")["startFrom"] = "latestTime"
     proc = run(["interIbDemFoam"], case.root, foam_env, check=False)
     lines = error_lines(proc)
     assert proc.returncode != 0 and len(lines) == 1, lines
@@ -205,8 +226,7 @@ def test_start_time_without_a_liggghts_restart_is_refused(tmp_path, foam_env):
     with the particles of t = 0 under a fluid of t = 0.02."""
     case = tank(tmp_path / "copied", STOP)
     shutil.copytree(case.root / "0", case.root / "0.02")
-    ctrl = case.root / "system/controlDict"
-    ctrl.write_text(ctrl.read_text().replace("startFrom startTime", "startFrom latestTime"))
+    FoamFile(case.root / "system/controlDict")["startFrom"] = "latestTime"
     run_solver_only = run
     run_solver_only(["blockMesh"], case.root, foam_env)
     proc = run_solver_only(["interIbDemFoam"], case.root, foam_env, check=False)
@@ -270,10 +290,8 @@ def test_run_stopped_by_a_guard_resumes_with_its_contact_history(tmp_path, foam_
     lines = error_lines(proc)
     assert proc.returncode != 0 and len(lines) == 1, lines
     assert "run stopped at step 20" in lines[0] and "written to 0.019/" in lines[0], lines[0]
-    props = case.root / "constant/demProperties"
-    props.write_text(props.read_text().replace(repr(TRIP_BOUND), "5.0"))
-    ctrl = case.root / "system/controlDict"
-    ctrl.write_text(ctrl.read_text().replace("startFrom startTime", "startFrom latestTime"))
+    FoamFile(case.root / "constant/demProperties")["guards", "maxVelocity"] = 5.0
+    FoamFile(case.root / "system/controlDict")["startFrom"] = "latestTime"
     cmd = ["mpirun", "-np", str(nprocs), "interIbDemFoam", "-parallel"] if nprocs > 1 else ["interIbDemFoam"]
     again = run(cmd, case.root, foam_env)
     assert "ekijoka: restart from t = 0.019" in again.stdout
