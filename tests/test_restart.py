@@ -312,3 +312,63 @@ def test_run_stopped_by_a_guard_resumes_with_its_contact_history(tmp_path, foam_
     print(f"resumed from the last good state: positions {dx:.2e}, velocities {dv:.2e}, "
           f"angular velocities {dw:.2e} (relative)")
     assert dx < 1e-10 and dv < 1e-10 and dw < 1e-10
+
+
+# --- a run without particles (interFoam step for step: damBreakWaterAir) -----------------
+
+FLUID_END = 0.08        # 160 steps of 0.5 ms, written every 0.01 s
+
+
+def dam_break(root):
+    """A water column (20 x 30 mm) collapsing in a 50 mm square tank, 2D, no particles."""
+    return BoxCase(root, hi=(0.05, 0.05, 0.005), cells=(30, 30, 1), g=(0.0, -9.81, 0.0), empty_z=True,
+                   dem_properties=None, water_box=((0, 0, 0), (0.02, 0.03, 0.005)), end_time=FLUID_END,
+                   write_interval=0.01, delta_t=5e-4).write()
+
+
+def fields_at(case, t):
+    time_dir = case.root / f"{t:g}"
+    return (np.asarray(FoamFile(time_dir / "alpha.water")["internalField"], dtype=float),
+            np.asarray(FoamFile(time_dir / "U")["internalField"], dtype=float))
+
+
+def test_killed_run_without_particles_resumes_like_the_unkilled_one(tmp_path, foam_env):
+    """No DEM, so no coupling state to restore: the solver still writes
+    uniform/ekijokaCoupling last at each write time (the time only), so that kill -9 of
+    the run once a time is written, with a later time left half-written, resumes from the
+    latest whole time instead of running again from 0, and ends where the run that was
+    never killed ends: alpha and U to 1e-8 (restarted from fields of 12 digits; measured
+    2026-12-24: 3.2e-10 and 2.4e-10)."""
+    full = dam_break(tmp_path / "full")
+    run_solver(full.root, foam_env)
+
+    case = dam_break(tmp_path / "killed")
+    run(["blockMesh"], case.root, foam_env)
+    run(["setFields"], case.root, foam_env)
+    script = ["sh", "-c", RUN_EKIJOKA.format(n=1)]
+    proc = subprocess.Popen(script, cwd=case.root, env=foam_env, start_new_session=True,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 600
+    while not (case.root / "0.02/uniform/ekijokaCoupling").is_file():
+        assert proc.poll() is None, "the run ended before it could be killed"
+        assert time.monotonic() < deadline, "t = 0.02 was never written"
+        time.sleep(0.02)
+    kill_all_in(case.root)
+    proc.wait()
+    written = sorted(float(p.parent.parent.name) for p in case.root.glob("*/uniform/ekijokaCoupling"))
+    assert written[-1] < FLUID_END, "killed too late: the run had ended"
+    assert "particles" in FoamFile(case.root / "0.02/uniform/ekijokaCoupling")
+    half = case.root / "0.0725"       # fields, no marker: as a kill during a write leaves it
+    shutil.copytree(case.root / "0.02", half)
+    (half / "uniform/ekijokaCoupling").unlink()
+
+    again = run(script, case.root, foam_env)
+    assert f"resuming interIbDemFoam from t = {written[-1]:g}" in again.stdout, again.stdout[-2000:]
+    assert not half.exists()
+    alpha_full, u_full = fields_at(full, FLUID_END)
+    alpha_res, u_res = fields_at(case, FLUID_END)
+    # the column has collapsed: along the floor the surge has reached the far wall
+    assert alpha_full.reshape(30, 30)[0, -1] > 0.5 and u_full[:, 0].max() > 0.3
+    da, du = relative(alpha_res, alpha_full), relative(u_res, u_full)
+    print(f"killed at t = {written[-1]:g} and resumed: alpha {da:.2e}, U {du:.2e} (relative)")
+    assert da < 1e-8 and du < 1e-8

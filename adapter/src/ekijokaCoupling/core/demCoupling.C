@@ -698,7 +698,12 @@ void Foam::ekijoka::demCoupling::checkStep()
 
 void Foam::ekijoka::demCoupling::write(const Time& runTime)
 {
-    if (!active_ || !(runTime.writeTime() || runTime.timeIndex() == 0)) return;
+    if (!active_)
+    {
+        if (runTime.writeTime()) writeFluidOnlyState(runTime);
+        return;
+    }
+    if (!(runTime.writeTime() || runTime.timeIndex() == 0)) return;
     if (runTime.writeTime())
     {
         takeState(lastGood_);   // the step was checked good before this

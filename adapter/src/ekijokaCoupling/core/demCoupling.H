@@ -271,6 +271,11 @@ class demCoupling
                 const bool rewind
             );
 
+            //- Without particles: uniform/ekijokaCoupling with the time
+            //  only, written last, so that a run killed at any moment
+            //  resumes from its latest whole time like a coupled one
+            void writeFluidOnlyState(const Time& runTime) const;
+
             //- Stop the run: write the last good state, say why, exit 1
             [[noreturn]] void fail(const string& why, const string& fix);
 
@@ -321,7 +326,8 @@ public:
         //  (writing the last good state), or keep this step as good
         void checkStep();
 
-        //- At write times: particle VTK and CSV
+        //- At write times: the coupling state (uniform/ekijokaCoupling,
+        //  also without particles), particle VTK and CSV
         void write(const Time& runTime);
 
         //- Print and reset the per-step time split; the progress line

@@ -64,6 +64,26 @@ std::vector<double> toStd(const Foam::scalarField& f)
     return std::vector<double>(f.begin(), f.end());
 }
 
+//- Write a time's coupling state (entries(os) its body) into dir, at full
+//  precision whatever the case's writePrecision (a restart continues the
+//  run it stopped). It is written last, under a temporary name renamed when
+//  complete: a time directory with it is whole (a run killed while writing
+//  leaves none, and resumes from the time before: scripts/caseFunctions)
+template<class Entries>
+void writeWhole(const Foam::fileName& dir, const Entries& entries)
+{
+    Foam::mkDir(dir);
+    const Foam::fileName partial = dir/(Foam::word(stateName) + ".writing");
+    {
+        Foam::OFstream os(partial);
+        os.precision(17);
+        os  << "FoamFile { version 2.0; format ascii; class dictionary; object "
+            << stateName << "; }\n";
+        entries(os);
+    }
+    Foam::mv(partial, dir/stateName);
+}
+
 } // End anonymous namespace
 
 
@@ -207,20 +227,10 @@ void Foam::ekijoka::demCoupling::writeState
     }
     dem_->writeRestart(dir/"liggghts.restart");
 
-    // every rank its own share (processorN/<time>/uniform), at full
-    // precision whatever the case's writePrecision: a restart continues
-    // the run it stopped
-    // It is written last, under a temporary name renamed when complete: a
-    // time directory with it is whole (a run killed while writing leaves
-    // none, and resumes from the time before: scripts/caseFunctions)
+    // every rank its own share (processorN/<time>/uniform), last
     const fileName mine = mesh_.time().path()/timeName/"uniform";
-    mkDir(mine);
-    const fileName partial = mine/(word(stateName) + ".writing");
+    writeWhole(mine, [&](OFstream& os)
     {
-        OFstream os(partial);
-        os.precision(17);
-        os  << "FoamFile { version 2.0; format ascii; class dictionary; object "
-            << stateName << "; }\n";
         os.writeEntry("time", state.time);
         os.writeEntry("timeIndex", state.timeIndex);
         os.writeEntry("demStep", label(state.demStep));
@@ -245,8 +255,20 @@ void Foam::ekijoka::demCoupling::writeState
             );
         }
         if (ib_ && ib_->active()) state.ib.write(os);
-    }
-    Foam::mv(partial, mine/stateName);
+    });
+}
+
+
+void Foam::ekijoka::demCoupling::writeFluidOnlyState(const Time& runTime) const
+{
+    // no particles, so nothing to restore: only the mark that the fluid
+    // fields before it were written whole (a killed run resumes from it)
+    writeWhole(runTime.timePath()/"uniform", [&](OFstream& os)
+    {
+        os.writeEntry("particles", word("none"));
+        os.writeEntry("time", runTime.value());
+        os.writeEntry("timeIndex", runTime.timeIndex());
+    });
 }
 
 
