@@ -61,6 +61,58 @@ fix ins all insert/pack seed 32452867 distributiontemplate pdd insert_every once
     assert np.abs(vi - vr).max() < 0.02 * u_t
 
 
+def square_stl(path, x0, x1, y0, y1, z):
+    """A horizontal square of two triangles whose normal points down (-z): the insertion
+    face of fix insert/stream, which extrudes it against its normal (up)."""
+    tris = (((x0, y0), (x0, y1), (x1, y1)), ((x0, y0), (x1, y1), (x1, y0)))
+    facets = "".join("facet normal 0 0 -1\nouter loop\n"
+                     + "".join(f"vertex {x!r} {y!r} {z!r}\n" for x, y in t) + "endloop\nendfacet\n"
+                     for t in tris)
+    path.write_text(f"solid face\n{facets}endsolid face\n")
+
+
+def test_a_streamed_particle_settles_as_one_created_at_the_start(tmp_path, foam_env):
+    """fix insert/stream puts the same sphere into the liquid after 10 fluid steps, its
+    centre a radius above a face, streaming down at V (near its settling speed). LIGGGHTS
+    carries it at V until its centre reaches the face (the stream's release: the
+    coupling's loads do not move it until then), then lets it go. It reports its own
+    density (virtual mass given to it too), is carried at exactly V, and once free falls
+    as the same sphere created at rest at the start where the stream put it: at the same
+    heights above the floor (the floor slows both) their speeds agree to 6 % (measured
+    4.2 %). Not closer, as the liquid remembers how each got there: its viscous time
+    across the tank, (6 mm)^2 / nu = 0.36 s, is longer than the run, and the carried one
+    drove it at V for 0.067 s (streamed at 0.1 m/s instead, released faster than it
+    settles, they differ by 8 to 10 % at 4.2 to 4.4 mm)."""
+    V, every = 0.03, 2700          # extrusion V * every * dt_DEM = 4.05 mm >= d, as LIGGGHTS needs
+    z_face = X0[2] - D
+    body = f"""fix face all mesh/surface file DEM/face.stl type 1
+fix pts all particletemplate/sphere 15485863 atom_type 1 density constant {RHO_S!r} radius constant {D / 2!r}
+fix pdd all particledistribution/discrete 32452843 1 pts 1.0
+fix ins all insert/stream seed 32452867 distributiontemplate pdd nparticles 1 particlerate 1000 insert_every {every} overlapcheck no all_in no start 100 vel constant 0 0 {-V!r} insertion_face face
+"""
+    streamed = tank(tmp_path / "streamed", body, 10 * DT + 0.1, write_every=10)
+    square_stl(streamed.root / "DEM/face.stl", X0[0] - H / 8, X0[0] + H / 8, X0[1] - H / 8, X0[1] + H / 8,
+               z_face)
+    run_solver(streamed.root, foam_env, solver="pimpleIbDemFoam")
+    ins = read_particles(streamed.root / "postProcessing/particles.csv").trajectory(1)
+    x_ins = tuple(float(ins[k][0]) for k in ("x", "y", "z"))
+    created = tank(tmp_path / "created", "create_atoms 1 single %r %r %r units box\n" % x_ins
+                   + f"set atom 1 diameter {D!r} density {RHO_S!r}\n", 0.14, write_every=10)
+    run_solver(created.root, foam_env, solver="pimpleIbDemFoam")
+    ref = read_particles(created.root / "postProcessing/particles.csv").trajectory(1)
+    assert np.allclose(ins["density"], RHO_S), ins["density"]
+    t, z, vz = ins["time"], ins["z"], ins["vz"]
+    assert abs(t[0] - 10 * DT) < 1e-9 and z_face + D / 2 <= z[0] < z_face + D / 2 + 0.1 * H
+    carried = z > z_face + 1e-9
+    assert carried.sum() >= 3 and np.allclose(vz[carried], -V, rtol=1e-12)
+    # the last three records: free for 0.02 s or more, settled (the speed levels off)
+    late = slice(-3, None)
+    assert z[-1] < z_face - 0.5 * H and ref["z"][-1] < z[-1]
+    v_ref = np.interp(z[late], ref["z"][::-1], ref["vz"][::-1])
+    print("released at z", z_face, "; speeds at z", z[late], ":", -vz[late], "created:", -v_ref)
+    assert np.abs(vz[late] - v_ref).max() < 0.06 * abs(v_ref).max()
+
+
 def test_a_deleted_tag_leaves_the_others_as_they_were(tmp_path, foam_env):
     """Three spheres created, the middle one deleted before the run (tags 1 and 3 stay: a
     gap), against two spheres created with tags 1 and 2 at the same places: the same
