@@ -372,3 +372,28 @@ def test_killed_run_without_particles_resumes_like_the_unkilled_one(tmp_path, fo
     da, du = relative(alpha_res, alpha_full), relative(u_res, u_full)
     print(f"killed at t = {written[-1]:g} and resumed: alpha {da:.2e}, U {du:.2e} (relative)")
     assert da < 1e-8 and du < 1e-8
+
+
+def test_case_killed_before_its_first_whole_time_sets_its_fields_again(tmp_path, foam_env):
+    """A case's Allrun run again after a kill before any time was written whole: 0/ is
+    restored from 0.orig/ and setFields runs again (its log from the killed run would
+    have made runApplication skip it, and the dam would have started as 0.orig has it:
+    all water), so the run ends as the one never killed: alpha and U to 1e-12."""
+    full = dam_break(tmp_path / "full")
+    run_solver(full.root, foam_env)
+    case = dam_break(tmp_path / "killed")
+    shutil.copytree(case.root / "0", case.root / "0.orig")
+    run(["blockMesh"], case.root, foam_env)
+    # the first, killed run: setFields (with its log), the solver's log without End
+    first = RUN_EKIJOKA.format(n=1).replace("&& runEkijoka", "&& runApplication setFields")
+    run(["sh", "-c", first], case.root, foam_env)
+    (case.root / "log.interIbDemFoam").write_text("Starting time loop\n\nTime = 0.0005\n")
+    shutil.copytree(case.root / "0", case.root / "0.01")     # fields, no marker: cut short
+    allrun = RUN_EKIJOKA.format(n=1).replace(   # damBreakWaterAir's Allrun, as it runs them
+        "&& runEkijoka", "&& restoreZeroUnlessResuming && runApplication setFields && runEkijoka")
+    again = run(["sh", "-c", allrun], case.root, foam_env)
+    assert "no time to resume from: running interIbDemFoam again from the start" in again.stdout
+    alpha_full, u_full = fields_at(full, FLUID_END)
+    alpha_run, u_run = fields_at(case, FLUID_END)
+    assert alpha_full.reshape(30, 30)[0, -1] > 0.5           # it collapsed
+    assert relative(alpha_run, alpha_full) < 1e-12 and relative(u_run, u_full) < 1e-12
