@@ -43,7 +43,7 @@ def shrink(case):
     text = deck.read_text()
     for old, new in [("region          strip block 0 0.078 0 0.032 0 0.0025 units box",
                       "region          strip block 0 0.024 0 0.024 0 0.0025 units box"),
-                     ("yplane 0.031", f"yplane {LID!r}")]:
+                     ("variable        lidAt equal 0.031", f"variable        lidAt equal {LID!r}")]:
         assert old in text, old
         text = text.replace(old, new)
     deck.write_text(text)
@@ -99,6 +99,20 @@ def test_fluidized_bed_carries_its_buoyant_weight(small_bed):
     # that share; a load or a buoyancy off by the disk/sphere scaling (4R/(3 c^2 t) =
     # 1.09 here), or a bed left resting on the floor, is outside it.
     assert abs(mean / weight - 1) < 0.04
+    # The deck's own record of its walls (DEM/wallLoads.dat, time means of each contact's
+    # spring and dashpot): what the grains' balance leaves to the floor, measured rather
+    # than inferred. Over the same rows the pressure drop and the floor's share make up the
+    # bed's weight, to the scatter of the 0.1 s means and the grains' inertia (4 %, as above)
+    walls = info["walls"]
+    assert walls is not None, "the deck writes DEM/wallLoads.dat"
+    tw, floor_share, lid_share = walls
+    keep = tw >= AVERAGE_FROM
+    floor_mean, lid_mean = float(floor_share[keep].mean()), float(-lid_share[keep].mean())
+    print(f"walls from {AVERAGE_FROM} s: floor {100 * floor_mean:.2f} % of W', lid {100 * lid_mean:.2f} %; "
+          f"dp + floor - lid = {mean / weight + floor_mean - lid_mean:.4f} of W'/A")
+    assert lid_mean == 0                          # the lid is never touched (top, above)
+    assert 0 <= floor_mean < 0.04                 # a bed afloat, not resting
+    assert abs(mean / weight + floor_mean - lid_mean - 1) < 0.04
 
 
 def test_the_analysis_pieces_on_made_up_data(tmp_path):

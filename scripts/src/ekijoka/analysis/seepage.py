@@ -32,7 +32,7 @@ from .._errors import EkijokaError
 from ..readers.particles import read_particles
 
 G = 9.81
-COLUMNS = ("time", "U_superficial", "dp", "dp_over_weight", "bed_height", "porosity")
+COLUMNS = ("time", "U_superficial", "dp", "dp_over_weight", "bed_height", "porosity", "floor_share", "lid_share")
 # Goals of issue 12, item 3 (relative)
 GOAL_PLATEAU, GOAL_ONSET, GOAL_UMF, GOAL_OVERLAP = 0.02, 0.05, 0.15, 0.05
 
@@ -54,6 +54,21 @@ def read_function_object(case: Path, name: str):
         keep = t <= float(f.parent.name) + 1e-12      # a resumed run writes after its start
         t, v = np.concatenate([t[keep], data[:, 0]]), np.concatenate([v[keep], data[:, 1]])
     return t, v, header
+
+
+def read_wall_loads(case: Path):
+    """(DEM steps, floor load, lid load [N]) from DEM/wallLoads.dat, the deck's time means
+    of its walls' contact loads on the grains over each dump interval (fix ave/time: the
+    floor's along -g, the lid's negative), or None for a deck that does not write it."""
+    path = case / "DEM/wallLoads.dat"
+    if not path.is_file():
+        return None
+    rows = [line.split() for line in path.read_text().splitlines() if line.strip() and not line.startswith("#")]
+    try:
+        data = np.array([[float(v) for v in r[:3]] for r in rows]) if rows else np.empty((0, 3))
+    except (ValueError, IndexError):
+        raise EkijokaError(f"{path}: expected rows 'step floor lid' (the deck's fix wallLoads)") from None
+    return data[:, 0], data[:, 1], data[:, 2]
 
 
 def header_value(header, key):
@@ -198,7 +213,15 @@ def measure(case):
         w = grain_volume_seen(col, f["radius"])
         heights.append(2 * (float((w * f[axis]).sum() / w.sum()) - floor))
     times, heights = np.array(times), np.array(heights)
+    # the walls' loads as shares of the buoyant weight of the spheres LIGGGHTS moves (in 2D the
+    # fluid's load on a sphere is the disk's times m_sphere/m_disk, so the floor's share of that
+    # weight is the share of W' the pressure drop misses)
+    weight_spheres = float(((rho_s - col.rho) * 4.0 / 3.0 * math.pi * radius ** 3 * G).sum())
+    walls = read_wall_loads(case)
+    if walls is not None:
+        walls = (walls[0] * dt_dem, walls[1] / weight_spheres, walls[2] / weight_spheres)
     info = dict(col=col, d=d, rho_s=rho_s, weight=weight, floor=floor, box_top=float(first.hi[col.up]),
+                walls=walls,
                 n_grains=len(radius), times=times, heights=heights, porosity=1 - solid_area / heights,
                 t_f=t_f, u_s=u_s, dp=dp, frames=frames, hist=hist)
     info.update(grains_kept(info))
@@ -235,8 +258,14 @@ def analyse(case):
         sel = (t_f > t0) & (t_f <= t + 1e-9)
         if not sel.any():
             continue
+        floor_share = lid_share = math.nan
+        if info["walls"] is not None:
+            tw, fw, lw = info["walls"]
+            j = int(np.argmin(np.abs(tw - t))) if len(tw) else -1
+            if j >= 0 and abs(tw[j] - t) < 1e-6:
+                floor_share, lid_share = float(fw[j]), float(-lw[j])
         rows.append((t, u_s[sel].mean(), dp[sel].mean(), dp[sel].mean() / info["weight"], info["heights"][k],
-                     info["porosity"][k]))
+                     info["porosity"][k], floor_share, lid_share))
     table = np.array(rows)
     info.update(goals(table, info))
     info.update(load_balance(info))
@@ -319,6 +348,12 @@ def goals(table, info):
                plateau_sd=plateau_sd, n_plateau=len(fluid), u_mf=u_mf, height_mf=height_mf, n_mf=n_mf,
                i_onset=i_onset, i_c=i_c, k_darcy=mu * height0 / slope,
                re_mf=u_mf * d / col.nu)
+    # the walls' shares of W' over the same rows (DEM/wallLoads.dat; nan without it)
+    floor_share, lid_share = table[:, 6], table[:, 7]
+    for name, sel in (("plateau", fluid), ("onset", just), ("hold", hold)):
+        ok = sel[np.isfinite(floor_share[sel])] if len(sel) else sel
+        out[f"floor_{name}"] = float(floor_share[ok].mean()) if len(ok) else math.nan
+        out[f"lid_{name}"] = float(lid_share[ok].mean()) if len(ok) else math.nan
     ar = rho * (rho_s - rho) * G * d ** 3 / mu ** 2
     out["u_mf_wen_yu"] = (math.sqrt(33.7 ** 2 + 0.0408 * ar) - 33.7) * mu / (rho * d)
     if col.two_d:
@@ -402,6 +437,13 @@ def summary(info):
                          f"sum(F - rho V g), is {i['drag_ratio_' + kind]:.3f} of rho dp A; they leave "
                          f"{100 * i['left_' + kind]:.1f} % of the bed's weight sum(m g) to the floor and their "
                          "inertia.")
+    if math.isfinite(i.get("floor_plateau", math.nan)):
+        lines.append(f"Walls (DEM/wallLoads.dat, the deck's time means of the floor's and the lid's contact loads): the "
+                     f"floor carries {100 * i['floor_plateau']:.2f} % of W' over the plateau rows "
+                     f"({100 * i['floor_onset']:.2f} % from U_mf to 1.15 U_mf, {100 * i['floor_hold']:.2f} % at "
+                     f"{i['u_hold'] * 1e3:.3g} mm/s held), the lid pushes down {100 * i['lid_plateau']:.2f} %; plateau + floor - lid "
+                     f"= {i['plateau'] / i['weight'] + i['floor_plateau'] - i['lid_plateau']:.4f} of W'/A (the rest: the "
+                     "grains' inertia and the liquid's).")
     if "expansion" in i:
         e = i["expansion"]
         lines.append(f"Richardson-Zaki: u_t = {e['u_t'] * 1e3:.4g} mm/s (Schiller-Naumann), exponent "
