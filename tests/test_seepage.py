@@ -115,6 +115,39 @@ def test_fluidized_bed_carries_its_buoyant_weight(small_bed):
     assert abs(mean / weight + floor_mean - lid_mean - 1) < 0.04
 
 
+@pytest.fixture(scope="module")
+def packed_bed_two_ranks(tmp_path_factory, foam_env):
+    """The shipped upwardSeepage2D on 2 ranks (its decomposeParDict: cut across x, the x
+    cyclic pair a processorCyclic pair), stopped at 0.8 s: settled, then the inflow ramped
+    to 8 mm/s, half the onset, so the bed stays packed on the floor."""
+    case = clone_case("upwardSeepage2D", tmp_path_factory.mktemp("seepage") / "packed")
+    cd = case / "system/controlDict"
+    text = re.sub(r"\nendTime\s+[^;]+;", "\nendTime 0.8;", cd.read_text())
+    cd.write_text(re.sub(r"\nwriteInterval\s+[^;]+;", "\nwriteInterval 0.8;", text))
+    shutil.copytree(case / "0.orig", case / "0")
+    run(["blockMesh"], case, foam_env)
+    run(["decomposePar", "-force"], case, foam_env)
+    run(["mpirun", "-np", "2", "pimpleIbDemFoam", "-parallel"], case, foam_env, timeout=600)
+    return case
+
+
+def test_packed_bed_is_still_on_two_ranks(packed_bed_two_ranks):
+    """Under a slow Darcy flow a packed bed is a porous solid at rest: the pressure drop
+    follows the inflow smoothly. With virtual mass 1 the bed on the DEM floor vibrated on 2
+    ranks with a period of 4 coupling steps (docs/validation.md, upward seepage: the
+    step-to-step scatter of dp 2.7 Pa, 4.5 % of W'/A, against 0.25 Pa on 1 rank; the 3D
+    case blew up); without it 0.06 Pa. 2 % of W'/A (1.2 Pa) lies between."""
+    info = seepage.measure(packed_bed_two_ranks)
+    t, dp = info["t_f"], info["dp"]
+    packed = (t > 0.45) & (t < 0.8)
+    jitter = float(np.diff(dp[packed]).std())
+    print(f"2 ranks, packed bed 0.45-0.8 s: dp from {dp[packed][0]:.2f} to {dp[packed][-1]:.2f} Pa, "
+          f"step-to-step sd {jitter:.3f} Pa ({100 * jitter / info['weight']:.2f} % of W'/A); lost {info['lost']}")
+    assert info["lost"] == 0
+    assert dp[packed][-1] < 0.6 * info["weight"]         # still packed: below the onset
+    assert jitter < 0.02 * info["weight"]
+
+
 def test_the_analysis_pieces_on_made_up_data(tmp_path):
     """Without a run: the nearest periodic image in the overlap, Ergun's U_mf and the
     terminal speed as roots of their balances, and a resumed run's function-object files
