@@ -43,7 +43,7 @@ def shrink(case):
     text = deck.read_text()
     for old, new in [("region          strip block 0 0.078 0 0.032 0 0.0025 units box",
                       "region          strip block 0 0.024 0 0.024 0 0.0025 units box"),
-                     ("yplane 0.031", f"yplane {LID!r}")]:
+                     ("variable        lidAt equal 0.031", f"variable        lidAt equal {LID!r}")]:
         assert old in text, old
         text = text.replace(old, new)
     deck.write_text(text)
@@ -90,7 +90,9 @@ def test_fluidized_bed_carries_its_buoyant_weight(small_bed):
           f"{on_floor:.2f} on average; largest overlap {100 * info['overlap']:.2f} % of d; lost {info['lost']}")
     assert abs(u[late] / U_IN - 1).max() < 1e-6          # the inflow is what was set
     assert info["lost"] == 0 and info["overlap"] < 0.05
-    assert top < LID - 0.25 * D                  # the lid carries nothing
+    # the lid carries nothing: no grain reaches it at the frames (22.48 mm against 23 mm
+    # with virtual mass 0), and its record below is zero between them
+    assert top < LID
     # Measured (2026-12-17): +1.35 % (jitter seed 1) and +0.30 % (seed 2), the fifteen
     # 0.1 s means scattering by 2.3-3.1 % (0.6-0.8 % for their mean: 3 standard errors
     # are 2.4 %); at 40 mm/s, nearer the onset, the bottom grains keep falling back onto
@@ -98,7 +100,56 @@ def test_fluidized_bed_carries_its_buoyant_weight(small_bed):
     # leaves 1.4 % of sum(m g) to it at 2.4 U_mf). 4 % is the three standard errors and
     # that share; a load or a buoyancy off by the disk/sphere scaling (4R/(3 c^2 t) =
     # 1.09 here), or a bed left resting on the floor, is outside it.
+    # With virtual mass 0 (2026-12-24, seed 1): -2.03 %, the floor's record below 3.03 % of
+    # W' (impacts: no grain rests on it at the 0.02 s frames), dp + floor 1.010.
     assert abs(mean / weight - 1) < 0.04
+    # The deck's own record of its walls (DEM/wallLoads.dat, time means of each contact's
+    # spring and dashpot): what the grains' balance leaves to the floor, measured rather
+    # than inferred. Over the same rows the pressure drop and the floor's share make up the
+    # bed's weight, to the scatter of the 0.1 s means and the grains' inertia (4 %, as above)
+    walls = info["walls"]
+    assert walls is not None, "the deck writes DEM/wallLoads.dat"
+    tw, floor_share, lid_share = walls
+    keep = tw >= AVERAGE_FROM
+    floor_mean, lid_mean = float(floor_share[keep].mean()), float(-lid_share[keep].mean())
+    print(f"walls from {AVERAGE_FROM} s: floor {100 * floor_mean:.2f} % of W', lid {100 * lid_mean:.2f} %; "
+          f"dp + floor - lid = {mean / weight + floor_mean - lid_mean:.4f} of W'/A")
+    assert lid_mean == 0                          # the lid is never touched (top, above)
+    assert 0 <= floor_mean < 0.04                 # a bed afloat, not resting
+    assert abs(mean / weight + floor_mean - lid_mean - 1) < 0.04
+
+
+@pytest.fixture(scope="module")
+def packed_bed_two_ranks(tmp_path_factory, foam_env):
+    """The shipped upwardSeepage2D on 2 ranks (its decomposeParDict: cut across x, the x
+    cyclic pair a processorCyclic pair), stopped at 0.8 s: settled, then the inflow ramped
+    to 8 mm/s, half the onset, so the bed stays packed on the floor."""
+    case = clone_case("upwardSeepage2D", tmp_path_factory.mktemp("seepage") / "packed")
+    cd = case / "system/controlDict"
+    text = re.sub(r"\nendTime\s+[^;]+;", "\nendTime 0.8;", cd.read_text())
+    cd.write_text(re.sub(r"\nwriteInterval\s+[^;]+;", "\nwriteInterval 0.8;", text))
+    shutil.copytree(case / "0.orig", case / "0")
+    run(["blockMesh"], case, foam_env)
+    run(["decomposePar", "-force"], case, foam_env)
+    run(["mpirun", "-np", "2", "pimpleIbDemFoam", "-parallel"], case, foam_env, timeout=600)
+    return case
+
+
+def test_packed_bed_is_still_on_two_ranks(packed_bed_two_ranks):
+    """Under a slow Darcy flow a packed bed is a porous solid at rest: the pressure drop
+    follows the inflow smoothly. With virtual mass 1 the bed on the DEM floor vibrated on 2
+    ranks with a period of 4 coupling steps (docs/validation.md, upward seepage: the
+    step-to-step scatter of dp 2.7 Pa, 4.5 % of W'/A, against 0.25 Pa on 1 rank; the 3D
+    case blew up); without it 0.06 Pa. 2 % of W'/A (1.2 Pa) lies between."""
+    info = seepage.measure(packed_bed_two_ranks)
+    t, dp = info["t_f"], info["dp"]
+    packed = (t > 0.45) & (t < 0.8)
+    jitter = float(np.diff(dp[packed]).std())
+    print(f"2 ranks, packed bed 0.45-0.8 s: dp from {dp[packed][0]:.2f} to {dp[packed][-1]:.2f} Pa, "
+          f"step-to-step sd {jitter:.3f} Pa ({100 * jitter / info['weight']:.2f} % of W'/A); lost {info['lost']}")
+    assert info["lost"] == 0
+    assert dp[packed][-1] < 0.6 * info["weight"]         # still packed: below the onset
+    assert jitter < 0.02 * info["weight"]
 
 
 def test_the_analysis_pieces_on_made_up_data(tmp_path):
