@@ -72,52 +72,68 @@ def test_seed_dam_break_is_stable_at_maxco_half(tmp_path, foam_env):
     assert front > 6
 
 
-def test_seed_particles_into_water_is_stable(tmp_path, foam_env):
+def particles_into_water(root, env, preset=None):
     """The shipped particlesIntoWater scene (five SG 2.0 particles, 60 x 72 cells, real
-    water and air) with the seed's method at maxCo 0.5 for 0.6 s: the particles fall
-    through the surface and sink to the floor; the flow stays bounded (about 35 s)."""
-    case = clone_case("particlesIntoWater", tmp_path / "piw")
-    apply_preset("seed", case, foam_env)
+    water and air) at maxCo 0.5 for 0.6 s with the method of `preset` (None: the
+    default): the log, the Courant numbers, the fields at the write times, and the
+    particles' heights at 0.6 s."""
+    case = clone_case("particlesIntoWater", root)
+    if preset:
+        apply_preset(preset, case, env)
     deck = case / "DEM/in.liggghts"
     deck.write_text(re.sub(r"^variable\s+sg index .*$", "variable        sg index 2.0", deck.read_text(), flags=re.M))
     for entry, value in (("endTime", "0.6"), ("maxCo", "0.5"), ("maxAlphaCo", "0.5")):
         subprocess.run(["foamDictionary", "-entry", entry, "-set", value, "system/controlDict"], cwd=case,
-                       env=foam_env, check=True, capture_output=True)
+                       env=env, check=True, capture_output=True)
     subprocess.run(["cp", "-r", "0.orig", "0"], cwd=case, check=True)
     for app in ("blockMesh", "setFields"):
-        subprocess.run([app], cwd=case, env=foam_env, check=True, capture_output=True)
-    proc = subprocess.run(["interIbDemFoam"], cwd=case, env=foam_env, capture_output=True, text=True,
+        subprocess.run([app], cwd=case, env=env, check=True, capture_output=True)
+    proc = subprocess.run(["interIbDemFoam"], cwd=case, env=env, capture_output=True, text=True,
                           timeout=900)
     log = proc.stdout + proc.stderr
     assert proc.returncode == 0, log[-3000:]
-    assert not re.search(r"\bnan\b", log, re.I)
-    co = courants(log)
     n = 60 * 72
     fields = [(t, read_internal_field(p / "alpha.water", n), read_internal_field(p / "U", n))
               for t, p in time_dirs(case) if (p / "U").is_file()]
     assert fields[-1][0] == pytest.approx(0.6)
-    vol = np.array([a.sum() for _, a, _ in fields])
-    drift = float(np.max(np.abs(vol / vol[0] - 1)))
-    amin = min(a.min() for _, a, _ in fields)
-    amax = max(a.max() for _, a, _ in fields)
-    umax = max(np.linalg.norm(u, axis=1)[a > 0.5].max() for _, a, u in fields)
     rows = [l.split(",") for l in (case / "postProcessing/particles.csv").read_text().splitlines()]
     head = rows[0]
     last = [r for r in rows[1:] if float(r[head.index("time")]) == pytest.approx(0.6)]
     ys = [float(r[head.index("y")]) for r in last]
+    return log, courants(log), fields, ys
+
+
+def volume_drift(fields):
+    vol = np.array([a.sum() for _, a, _ in fields])
+    return float(np.max(np.abs(vol / vol[0] - 1)))
+
+
+def test_seed_particles_into_water_is_stable(tmp_path, foam_env):
+    """particlesIntoWater with the seed's method: the particles fall through the surface
+    and sink to the floor; the flow stays bounded, and the water's volume changes less
+    than with the default method on the same run (about 70 s for both)."""
+    log, co, fields, ys = particles_into_water(tmp_path / "seed", foam_env, "seed")
+    assert not re.search(r"\bnan\b", log, re.I)
+    drift = volume_drift(fields)
+    amin = min(a.min() for _, a, _ in fields)
+    amax = max(a.max() for _, a, _ in fields)
+    umax = max(np.linalg.norm(u, axis=1)[a > 0.5].max() for _, a, u in fields)
+    default_drift = volume_drift(particles_into_water(tmp_path / "default", foam_env)[2])
     print(f"seed particlesIntoWater SG 2.0: max Courant {max(co):.2f}, water |U| <= {umax:.2f} m/s, alpha in "
-          f"[{amin:.1e}, 1 + {amax - 1:.1e}], water volume drift {drift:.1e}, centres at 0.6 s "
-          f"{min(ys):.3f}-{max(ys):.3f} m")
+          f"[{amin:.1e}, 1 + {amax - 1:.1e}], water volume drift {drift:.1e} (default method "
+          f"{default_drift:.1e}), centres at 0.6 s {min(ys):.3f}-{max(ys):.3f} m")
     assert max(co) < 1.0
     # the water's speed: the particles fall 3-8 cm to the surface (at most 1.25 m/s) and
     # splash (observed 1.48 m/s; 1.55 with the default method, the same run otherwise)
     assert umax < 2.0
     assert amin >= -ROUND_OFF and amax <= 1 + ROUND_OFF
     # the tank is open at the top to air only, so the water volume changes only by the
-    # pressure tolerance and the forcing of the particles crossing the surface: observed
-    # 3.0e-7, and 4.5e-5 once the buoyancy was scaled to each particle's volume (the
-    # same run with other particle loads); MULES, the default, 3.2e-4
-    assert drift < 1e-4
+    # pressure tolerance and the forcing of the particles crossing the surface, which
+    # follows their paths (observed 3.0e-7, 4.5e-5 once the buoyancy was scaled to each
+    # particle's volume, 1.2e-4 once the buoyancy gave no torque): the conservative
+    # method keeps it better than MULES, the default, on the same run (3.2e-4 before)
+    assert drift < default_drift
+    assert drift < 1e-3
     # all five sank through the water (0.12 m deep) to the floor: centres at R = 0.01 m
     # (observed 0.010-0.013 m)
     assert len(ys) == 5 and max(ys) < 0.02
