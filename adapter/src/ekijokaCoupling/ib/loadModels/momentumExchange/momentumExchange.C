@@ -119,9 +119,8 @@ void Foam::ekijoka::loadModels::momentumExchange::stepLoad
         // no torque from the buoyancy: pressure on a sphere points through its
         // centre, so any hydrostatic field has none about it. The cells' sum
         // r x fb is not zero where touching or overlapping particles share the
-        // ramp (a cell goes to its nearest particle only): in a rigid body of
-        // overlapping spheres it gave a static body a spurious torque of 0.4 of
-        // its buoyancy times its radius
+        // ramp (a cell goes to its nearest particle only), a torque that no
+        // pressure field gives
         T[k] += r ^ fc;
         buoyancy[k] += fb;
         solidVolume[k] += phiS[c]*V[c];
