@@ -118,6 +118,49 @@ def test_saturated_bed_at_rest_stays_hydrostatic(tmp_path, foam_env):
     assert 2e3 < G.min() and G.max() < 2.2e4 and np.ptp(G) < 0.01 * G.mean()
 
 
+def test_a_rough_floor_stays_put_under_the_deposit(tmp_path, foam_env):
+    """bedProperties' floor rough, by LIGGGHTS alone (the deposition deck, 240 grains in
+    the 40 mm container, twice, ~10 s): `ekijoka grains --floor` puts a row of the same grains
+    across the floor (spaced by a diameter and a gap of up to a quarter of the smallest),
+    the decks hold it where it was put, the bed rains onto it (no grain of the bed reaches
+    the wall, though a flat floor's deposit has a whole row on it) and the structures'
+    decks integrate every atom but the floor's."""
+    from ekijoka.cases.liquefaction import floor_grains
+    from ekijoka.readers.dump import last_frame
+
+    def deposit(folder, *floor):
+        case = clone_case("liquefaction", folder)
+        dem = case / "DEM"
+        subprocess.run(["ekijoka", "grains", str(dem / "grains.in"), "--number", str(GRAINS), "--width",
+                        str(WIDTH), *floor], env=foam_env, check=True, capture_output=True)
+        proc = subprocess.run(["liggghts", "-in", "DEM/in.deposit", "-var", "friction", "0.8", "-var", "width",
+                               str(WIDTH), "-var", "height", str(HEIGHT), "-log", "DEM/log.deposit"],
+                              cwd=case, env=foam_env, capture_output=True, text=True, timeout=600)
+        assert proc.returncode == 0, (proc.stdout + proc.stderr)[-2000:]
+        bed = last_frame(dem / "bed.dump")
+        return case, bed.rows("x", "y", by_id=True), bed.rows("radius", by_id=True)[:, 0]
+
+    flat, xy, r = deposit(tmp_path / "flat")
+    assert floor_grains(flat / "DEM/grains.in") == 0
+    on_flat_wall = (xy[:, 1] - r < 1e-4).sum()
+    case, xy, r = deposit(tmp_path / "rough", "--floor")
+    dem = case / "DEM"
+    n_floor = floor_grains(dem / "grains.in")
+    created = np.array([[float(v) for v in line.split()[3:5]] for line in
+                        (dem / "grains.in").read_text().splitlines() if line.startswith("create_atoms")])
+    assert len(created) == GRAINS + n_floor and WIDTH / 2.65e-3 < n_floor < WIDTH / 1.8e-3
+    print("floor grains", n_floor, "moved at most", np.abs(xy[:n_floor] - created[:n_floor]).max())
+    assert np.abs(xy[:n_floor] - created[:n_floor]).max() < 1e-9
+    # each on the floor (to DEM/grains.in's 7 decimals)
+    assert np.abs(xy[:n_floor, 1] - r[:n_floor]).max() < 1e-7
+    on_wall = (xy[n_floor:, 1] - r[n_floor:] < 1e-4).sum()
+    print("grains of the bed on the wall: flat floor", on_flat_wall, "rough floor", on_wall)
+    assert on_flat_wall >= 0.8 * n_floor and on_wall <= 2
+    assert (xy[n_floor:, 1] > xy[:n_floor, 1].min()).all()
+    subprocess.run(["ekijoka", "structures", str(case)], env=foam_env, check=True, capture_output=True)
+    assert "group           grains subtract all floor" in (dem / "bodies.in").read_text()
+
+
 def test_shaken_loose_bed_raises_r_u_above_0_8(tmp_path, foam_env):
     """Half the scene (100 mm, 1,000 grains, the scene's height, mesh and pore fluid), the
     loose bed shaken harder and briefly (A = 2.5 m/s^2, 4 cycles from 0.05 s, run to

@@ -32,14 +32,53 @@ def rain_lattice(n, width, spacing, seed, d_range, z, jitter=0.1):
     return x, y, np.full(n, z), d
 
 
-def write_grains(path, x, y, z, d, density):
-    """A LIGGGHTS include: one create_atoms and one set per grain (tags 1..n)."""
+def floor_row(width, d_range, seed, z, gap=0.25):
+    """A rough floor: one row of grains on the floor (y = r), across the width, diameters
+    uniform in d_range, each a random gap of up to gap x d_min from the last. They are held
+    where they are (the decks' group floor): a shaking table's base is glued sand, so that
+    the bed shears within itself instead of sliding and rolling on a flat floor."""
+    rng = np.random.default_rng(seed + 1)
+    d_lo, d_hi = d_range
+    x, d, edge = [], [], 0.0
+    while True:
+        di = rng.uniform(d_lo, d_hi)
+        xi = edge + rng.uniform(0.0, gap * d_lo) + di / 2
+        if xi + di / 2 > width:
+            break
+        x.append(xi)
+        d.append(di)
+        edge = xi + di / 2
+    x, d = np.array(x), np.array(d)
+    x += (width - edge) / 2            # the row centred: its ends equally far from the walls
+    return x, d / 2, np.full(len(x), z), d
+
+
+def write_grains(path, x, y, z, d, density, floor=0):
+    """A LIGGGHTS include: one create_atoms and one set per grain (tags 1..n), then the
+    group floor: the first `floor` tags, the grains of a rough floor held where they are
+    (empty for a flat floor)."""
     lines = [f"# {len(x)} grains: d {d.min() * 1e3:.3f}-{d.max() * 1e3:.3f} mm, "
-             f"{density:g} kg/m^3 (ekijoka grains)"]
+             f"{density:g} kg/m^3 (ekijoka grains)"
+             + (f"; tags 1-{floor} are the rough floor, held" if floor else "")]
     for k, (xi, yi, zi, di) in enumerate(zip(x, y, z, d), start=1):
         lines.append(f"create_atoms 1 single {xi:.7f} {yi:.7f} {zi:.7f} units box")
         lines.append(f"set atom {k} diameter {di:.7f} density {density:g}")
+    lines.append(floor_group(floor))
     Path(path).write_text("\n".join(lines) + "\n")
+
+
+def floor_group(floor):
+    """The LIGGGHTS group of a rough floor's grains (tags 1..floor; empty when none)."""
+    return f"group floor id 1:{floor}" if floor else "group floor subtract all all"
+
+
+def floor_grains(grains_file):
+    """How many grains (tags 1..n) of DEM/grains.in make its rough floor (0: none)."""
+    for line in Path(grains_file).read_text().splitlines():
+        w = line.split()
+        if w[:3] == ["group", "floor", "id"]:
+            return int(w[3].split(":")[1])
+    return 0
 
 
 # --- the shaking ------------------------------------------------------------------------

@@ -168,10 +168,12 @@ def write_decks(case, structures, z=0.00125):
 
     case = Path(case)
     dem = case / "DEM"
+    # the grains integrated one by one: every atom but a rough floor's (DEM/grains.in's
+    # group floor, held) and the structures'
     bodies = ["# The rigid structures (constant/structureProperties; written by ekijoka structures)",
-              "group           grains union all"]
+              "group           grains subtract all floor"]
     if not structures:
-        (dem / "bodies.in").write_text("\n".join(bodies + ["# none: every atom is a grain"]) + "\n")
+        (dem / "bodies.in").write_text("\n".join(bodies + ["# none: every atom but the floor's is a grain"]) + "\n")
         (dem / "structures.json").write_text("[]\n")
         return
     rho_f = float(FoamFile(case / "constant/transportProperties")["water"]["rho"])
@@ -198,7 +200,10 @@ def write_decks(case, structures, z=0.00125):
     for k, xi, yi, zi, ri in zip(ids, *(bed[c][order] for c in ("x", "y", "z", "radius"))):
         atoms.append(f"create_atoms    1 single {xi:.9g} {yi:.9g} {zi:.9g} units box")
         atoms.append(f"set             atom {k} diameter {2 * ri:.9g} density {rho_s[k]:g}")
-    atoms.append("group           grains union all")
+    from .liquefaction import floor_group, floor_grains
+
+    atoms.append(floor_group(floor_grains(dem / "grains.in")))
+    atoms.append("group           grains subtract all floor")
     settle = ["# The footings settle onto the bed under their buoyant weight (ekijoka structures)"]
     tag = len(ids) + 1                  # after the grains' tags
     info = []
@@ -233,7 +238,7 @@ def write_decks(case, structures, z=0.00125):
     (dem / "structures.settle").write_text("\n".join(settle) + "\n")
     (dem / "structures.atoms").write_text("\n".join(atoms) + "\n")
 
-    bodies.append(f"group           grains subtract all {names}")
+    bodies.append(f"group           grains subtract all floor {names}")
     for s in structures:
         # a body's spheres overlap each other for good: no contacts between them
         bodies.append(f"neigh_modify    exclude group {s.name} {s.name}")
