@@ -125,6 +125,31 @@ def test_2d_disk_moves_only_in_its_plane(tmp_path, foam_env):
     assert abs(tr["fx"][-1]) > 0                     # the in-plane load is there
 
 
+def test_2d_virtual_mass_acts_in_the_plane_only(tmp_path, foam_env):
+    """2D with virtualMass 1: LIGGGHTS integrates the disk's sphere with m + m_V, and the
+    coupling's lagged term -m_V (a - g) gives back what the water does not carry, in the
+    plane only. Pushed out of the plane by LIGGGHTS alone (fix addforce, 1 mN along z,
+    0.01 s), the sphere accelerates as F / (m + m_V), with no added term (before: F / m
+    within a few steps, the term then feeding its own lag)."""
+    t, d, rho_s, F, end = 0.005, 0.02, 2500.0, 1e-3, 0.01
+    deck = (deck_header((0, 0, 0), (0.08, 0.08, t), gravity=(0, -1, 0), periodic="f f p") +
+            "create_atoms 1 single 0.04 0.04 0.0025 units box\nset atom 1 diameter 0.02 density 2500\n"
+            "fix integr all nve/sphere\n"
+            f"fix push all addforce 0 0 {F}\n"
+            "fix cfd all couple/cfd couple_every 1 mpi\nfix cfd2 all couple/cfd/force transfer_density yes\n")
+    case = BoxCase(tmp_path / "disk", hi=(0.08, 0.08, t), cells=(16, 16, 1), deck=deck,
+                   dem_properties='deck "DEM/in.liggghts";\nimmersedBoundary { virtualMass 1; referenceDensity 1000; }\n',
+                   end_time=end, write_interval=end, delta_t=1e-3, g=(0.0, -9.81, 0.0), empty_z=True).write()
+    run_solver(case.root, foam_env)
+    tr = ekijoka.read_particles(case.root / "postProcessing/particles.csv").trajectory(1)
+    V = np.pi / 6 * d**3
+    m, m_v = rho_s * V, RHO_W * V
+    print("vz", tr["vz"][-1], "F t / (m + m_V)", F * end / (m + m_v), "F t / m", F * end / m,
+          "vy", tr["vy"][-1])
+    assert tr["vz"][-1] == pytest.approx(F * end / (m + m_v), rel=0.01)
+    assert tr["vy"][-1] < -0.01           # in the plane the disk sinks, the term acting
+
+
 def near_wall_case(root, dims, nprocs):
     """A particle (d = 20 mm, density 2500) settling 1.6 cells above the floor of
     a closed box of water, on the processor boundary (x = 0.04) on 2 ranks: forcing

@@ -619,6 +619,14 @@ void Foam::ekijoka::demCoupling::evolve(const Time& runTime)
             // LIGGGHTS integrates m + C_V rho V and I + C_V rho V 2/5 r^2
             virtualMassForce_ = vectorField(cloud_.size(), Zero);
             virtualMassTorque_ = vectorField(cloud_.size(), Zero);
+            // 2D: no fluid moves out of the plane, so no added mass there
+            // either (as the IB's loads: in-plane force, spin about the
+            // normal); an out-of-plane acceleration is LIGGGHTS's own
+            label emptyDir = -1;
+            for (direction d = 0; d < vector::nComponents; ++d)
+            {
+                if (mesh_.geometricD()[d] < 0) emptyDir = d;
+            }
             forAll(cloud_.id, i)
             {
                 if (!owned_[i]) continue;
@@ -627,6 +635,13 @@ void Foam::ekijoka::demCoupling::evolve(const Time& runTime)
                 virtualMassForce_[i] = addedMass*(acceleration_[i] - g);
                 virtualMassTorque_[i] =
                     0.4*addedMass*sqr(cloud_.radius[i])*angularAcceleration_[i];
+                if (emptyDir >= 0)
+                {
+                    virtualMassForce_[i][emptyDir] = 0;
+                    const scalar spin = virtualMassTorque_[i][emptyDir];
+                    virtualMassTorque_[i] = Zero;
+                    virtualMassTorque_[i][emptyDir] = spin;
+                }
             }
             cloud_.force += virtualMassForce_;
             cloud_.torque += virtualMassTorque_;
