@@ -28,7 +28,9 @@ def add_parser(sub):
     p.add_argument("--end-time", type=float, default=0.5, help="simulated time [s] (default 0.5: T = 9.3)")
     p.add_argument("--set", nargs="*", default=[], metavar="FILE:ENTRY=VALUE",
                    help='extra dictionary entries, e.g. "fvSolution:PIMPLE/densitySmoothing=1"')
-    p.add_argument("--label", default="", help="suffix for the method names in the table (with --set)")
+    p.add_argument("--label", nargs="+", default=[""],
+                   help="suffix for the method names in the table (with --set); with --report several, "
+                        "so that variants run one by one into OUTDIR share one table and plot")
     p.add_argument("--report", action="store_true",
                    help="no runs: re-read the runs in OUTDIR/cases (wall times from their wall_time files)")
     p.add_argument("--vof-table", help="results.csv of ekijoka bench-vof (Zalesak, Rider-Kothe) to fold into the Pareto plot")
@@ -106,13 +108,16 @@ def run(args):
     for m in args.methods:
         if m not in METHODS:
             raise EkijokaError(f"--methods {m}: unknown method; fix: use one of {' '.join(METHODS)}")
+    if len(args.label) > 1 and not args.report:
+        raise EkijokaError(f"--label {' '.join(args.label)}: several labels only with --report "
+                           "(a run has one set of --set entries); fix: run each variant, then --report")
     out = Path(args.outdir)
     out.mkdir(parents=True, exist_ok=True)
     env = foam_env()
     extra = _extra(args.set)
     rows, runs = [], []
-    for method, n in itertools.product(args.methods, args.res):
-        root = out / "cases" / f"{method}{args.label}-n{n}"
+    for label, method, n in itertools.product(args.label, args.methods, args.res):
+        root = out / "cases" / f"{method}{label}-n{n}"
         if args.report:
             r = DamBreakRun.read(root, n, method)
         else:
@@ -122,8 +127,8 @@ def run(args):
         if r.returncode != 0 or r.has_nan():
             raise EkijokaError(f"{r.root}/log.{METHODS[method]['solver']}: the run failed at t = {r.end_time()}; "
                                "fix: see the log")
-        runs.append(r)
-        rows.append(summarise(r, args.label))
+        runs.append((method + label, r))
+        rows.append(summarise(r, label))
         print(rows[-1], flush=True)
 
     with (out / "dambreak.csv").open("w", newline="") as f:
@@ -138,13 +143,13 @@ def run(args):
     if ref is not None:
         ax.plot(ref[:, 0], ref[:, 1], "ks", ms=5, label="Martin & Moyce (1952), a = 2.25 in")
     styles = itertools.cycle(["-", "--", ":", "-."])
-    colors = {m: f"C{i}" for i, m in enumerate(args.methods)}
+    colors = {m: f"C{i}" for i, m in enumerate(dict.fromkeys(name for name, _ in runs))}
     ls = {n: s for n, s in zip(args.res, styles)}
     from ..bench.dambreak import A, T_SCALE
-    for r in runs:
+    for name, r in runs:
         tf = r.front()
-        ax.plot(tf[:, 0] * T_SCALE, tf[:, 1] / A, ls[r.n], color=colors[r.method],
-                label=f"{r.method}{args.label} {r.n} cells/a")
+        ax.plot(tf[:, 0] * T_SCALE, tf[:, 1] / A, ls[r.n], color=colors[name],
+                label=f"{name} {r.n} cells/a")
     ax.set(xlabel="T = t (2g/a)$^{1/2}$", ylabel="Z = x/a", title="dam break surge front (n$^2$ = 2)")
     ax.legend(fontsize=7)
     fig.tight_layout()
