@@ -7,6 +7,7 @@ gap to the bottom against time, with the experiment) and OUTDIR/accuracy_cost.pn
 against wall time). --reuse reads the settling runs already finished in OUTDIR."""
 import csv
 import itertools
+import re
 import subprocess
 from pathlib import Path
 
@@ -31,7 +32,9 @@ def add_parser(sub):
                    help="cells across the floating-sphere box (default 12 18 24; none to skip)")
     p.add_argument("--force", nargs="+", default=["momentumExchange"],
                    help="IB load methods compared (momentumExchange surfaceTraction)")
-    p.add_argument("--ib", default="", help='extra immersedBoundary entries, e.g. "forcingBand 0.25;"')
+    p.add_argument("--ib", nargs="+", default=[""],
+                   help='extra immersedBoundary entries, e.g. "forcingBand 0.25;"; several (\'\' for none): '
+                        'one run each, compared like --force')
     p.add_argument("-np", type=int, default=2, help="MPI ranks (default 2)")
     p.add_argument("--reuse", action="store_true", help="read settling runs already finished in OUTDIR")
 
@@ -54,16 +57,19 @@ def run(args):
     out.mkdir(parents=True, exist_ok=True)
     env = foam_env()
     rows, results = [], []
-    for case, res, force in itertools.product(args.cases, args.res, args.force):
-        tag = "" if force == "momentumExchange" else f" ({force})"
+    for case, res, force, ib in itertools.product(args.cases, args.res, args.force, args.ib):
+        tag = ("" if force == "momentumExchange" else f" ({force})") + (f" [{ib.strip()}]" if ib.strip() else "")
+        # each --ib its own folder (the default's keeps the name it always had, for --reuse)
+        folder = f"tenCate_{case}_res{res:g}_{force}" + (f"_{re.sub(r'[^A-Za-z0-9.]+', '_', ib).strip('_')}"
+                                                         if ib.strip() else "")
         end_time = args.end_time
         if args.to_bottom:   # (without the reference curve: --end-time)
             arrival = tencate_arrival(case)
             if not np.isnan(arrival):
                 end_time = max(end_time, round(1.2 * arrival, 1))
-        r = run_tencate(out / f"tenCate_{case}_res{res:g}_{force}", case, res, end_time,
-                        nprocs=args.np, env=env, ib=f"force {force}; {args.ib}", reuse=args.reuse, timeout=None)
-        r.case_label = case + tag
+        r = run_tencate(out / folder, case, res, end_time,
+                        nprocs=args.np, env=env, ib=f"force {force}; {ib}", reuse=args.reuse, timeout=None)
+        r.case_label, r.variant = case + tag, (res, tag)
         results.append(r)
         u_exp = tencate_fluid(case)["u_inf"]
         rows.append(dict(test=f"tenCate {case}{tag}", resolution=f"d/h={res:g}",
@@ -98,9 +104,10 @@ def run(args):
 
     if results:
         t_max = max(r.t.max() for r in results)
-        # one colour per case (experiment dots and runs), one line style per resolution
+        # one colour per case (experiment dots and runs), one line style per resolution and
+        # variant (load method, --ib), so that the variants of one case tell apart
         colour = {c: f"C{i}" for i, c in enumerate(args.cases)}
-        style = {res: ["-", "--", ":", "-."][i % 4] for i, res in enumerate(args.res)}
+        style = {v: ["-", "--", ":", "-."][i % 4] for i, v in enumerate(dict.fromkeys(r.variant for r in results))}
         fig, ax = plt.subplots(figsize=(7.5, 4.5))
         for case in args.cases:
             ref = tencate_reference(case, "velocity")
@@ -108,7 +115,7 @@ def run(args):
                 ax.plot(ref[:, 0], -ref[:, 1], ".", ms=4, color=colour[case], label=f"{case} experiment")
             ax.axhline(tencate_fluid(case)["u_inf"], color=colour[case], ls=(0, (1, 3)), lw=0.8)  # the paper's u_inf
         for r in results:
-            ax.plot(r.t, -r.vz, style[r.res], color=colour[r.case], lw=1.2,
+            ax.plot(r.t, -r.vz, style[r.variant], color=colour[r.case], lw=1.2,
                     label=f"{r.case_label} d/h={r.res:g}")
         ax.set(xlabel="t [s]", ylabel="settling velocity [m/s]", xlim=(0, t_max),
                title="ten Cate et al. (2002) settling sphere")
@@ -122,7 +129,7 @@ def run(args):
             if ref is not None:
                 ax.plot(ref[:, 0], ref[:, 1], ".", ms=4, color=colour[case], label=f"{case} experiment")
         for r in results:
-            ax.plot(r.t, (r.z - D_P / 2) / D_P, style[r.res], color=colour[r.case], lw=1.2,
+            ax.plot(r.t, (r.z - D_P / 2) / D_P, style[r.variant], color=colour[r.case], lw=1.2,
                     label=f"{r.case_label} d/h={r.res:g}")
         ax.set(xlabel="t [s]", ylabel="gap to the bottom / d_p", xlim=(0, t_max),
                title="ten Cate et al. (2002) settling sphere")
