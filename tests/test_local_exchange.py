@@ -161,6 +161,28 @@ def test_bench_ranks_reads_the_per_rank_traffic_line():
     assert rank_traffic("ekijoka: exchange traffic per coupling step [bytes]: sent 0 received 0\n") == {}
 
 
+def test_bench_ranks_plot_shows_the_tables_numbers(tmp_path):
+    from ekijoka.bench.ranks import plot
+    # rows as run_ranks makes them: the bars must be the table's bytes (mean over the
+    # ranks) and speed-ups, whatever the machine measured
+    traffic = [dict(exchange=ex, np=np_, rank=k, sent_bytes=b, received_bytes=b, timed=np_ < 4)
+               for ex, np_, sent in (("allToAll", 1, [0]), ("local", 1, [0]), ("allToAll", 2, [88200, 88200]),
+                                     ("local", 2, [1552, 1840]), ("local", 4, [7166, 9082, 9370, 7166]))
+               for k, b in enumerate(sent)]
+    timing = [dict(solver=s, kind=k, np=np_, s_per_step=t, speedup=u, load_avg=0.4)
+              for s, k, np_, t, u in (("interFoam (stock)", "stock", 1, 0.054, 1.0),
+                                      ("interFoam (stock)", "stock", 2, 0.0366, 1.47),
+                                      ("interIbDemFoam, local", "local", 1, 0.0765, 1.0),
+                                      ("interIbDemFoam, local", "local", 2, 0.0454, 1.69))]
+    plotted = plot(traffic, timing, tmp_path / "ranks.png")
+    assert (tmp_path / "ranks.png").stat().st_size > 10_000
+    assert plotted["bytes", "allToAll", 2] == 88200 and plotted["bytes", "local", 2] == 1696
+    assert plotted["bytes", "local", 4] == (7166 + 9082 + 9370 + 7166) / 4
+    assert ("bytes", "allToAll", 1) not in plotted     # serial: nothing sent, nothing to draw on a log axis
+    assert plotted["speedup", "interIbDemFoam, local", 2] == 1.69
+    assert plotted["speedup", "interFoam (stock)", 2] == 1.47
+
+
 @pytest.mark.parametrize("exchange", ["local", "allToAll"])
 def test_particle_leaving_the_mesh_on_two_ranks_stops_with_the_last_good_state(tmp_path, foam_env, exchange):
     """test_guards' particle thrown out of the mesh (z = 0.1 m) at step 16, on 2 ranks (cut

@@ -115,3 +115,56 @@ def markdown(traffic, timing, n, steps):
         out.append(f"| {r['solver']} | {r['np']} | {r['load_avg']:.1f} | {r['s_per_step']:.4f} | {r['speedup']:.2f} | "
                    f"{r['of_stock_speedup']:.2f} | " + " | ".join(cells) + " |")
     return "\n".join(out) + "\n"
+
+
+def plot(traffic, timing, path):
+    """Left: bytes sent per rank per coupling step against the ranks, one bar per exchange
+    (the mean over the ranks; log scale, for allToAll's are ~50 times local's). Right: the
+    speed-up on each rank count, stock interFoam beside each exchange (the section's point:
+    the coupled speed-up against stock's on the same case). Returns the plotted values,
+    {("bytes", exchange, np): mean sent, ("speedup", solver, np): speed-up}, for the tests."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    plotted = {}
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4))
+    exchanges = list(dict.fromkeys(r["exchange"] for r in traffic))
+    nps = sorted({r["np"] for r in traffic if r["np"] > 1})    # a serial run sends nothing
+    width = 0.8 / max(len(exchanges), 1)
+    for i, ex in enumerate(exchanges):
+        for j, np_ in enumerate(nps):
+            sent = [r["sent_bytes"] for r in traffic if r["exchange"] == ex and r["np"] == np_]
+            if sent:
+                plotted["bytes", ex, np_] = float(np.mean(sent))
+                ax.bar(j + (i - (len(exchanges) - 1) / 2) * width, plotted["bytes", ex, np_], width,
+                       color=f"C{i}", label=ex if j == 0 else None)
+                ax.annotate(f"{plotted['bytes', ex, np_]:,.0f}", (j + (i - (len(exchanges) - 1) / 2) * width,
+                            plotted["bytes", ex, np_]), ha="center", va="bottom", fontsize=7)
+    timed = {r["np"] for r in traffic if r["timed"]}
+    ax.set_xticks(range(len(nps)), [f"{n}" + ("" if n in timed else " (bytes only)") for n in nps])
+    ax.set(yscale="log", xlabel="ranks", ylabel="sent per rank per coupling step [B]",
+           title="the coupling's traffic (mean over the ranks)")
+    ax.legend(fontsize=8)
+    solvers = list(dict.fromkeys(r["solver"] for r in timing))
+    t_nps = sorted({r["np"] for r in timing})
+    width = 0.8 / max(len(solvers), 1)
+    for i, solver in enumerate(solvers):
+        for j, np_ in enumerate(t_nps):
+            row = next((r for r in timing if r["solver"] == solver and r["np"] == np_), None)
+            if row is not None:
+                plotted["speedup", solver, np_] = row["speedup"]
+                x = j + (i - (len(solvers) - 1) / 2) * width
+                bx.bar(x, row["speedup"], width, color="0.6" if row["kind"] == "stock" else f"C{i - 1}",
+                       label=solver if j == 0 else None)
+                bx.annotate(f"{row['speedup']:.2f}", (x, row["speedup"]), ha="center", va="bottom", fontsize=7)
+    loads = [r["load_avg"] for r in timing if np.isfinite(r.get("load_avg", np.nan))]
+    bx.set_xticks(range(len(t_nps)), [str(n) for n in t_nps])
+    bx.set(xlabel="ranks", ylabel=f"speed-up over {t_nps[0]} rank{'s' if t_nps[0] > 1 else ''}",
+           title="speed-up" + (f" (load average {min(loads):.1f}-{max(loads):.1f})" if loads else ""))
+    bx.legend(fontsize=8, loc="upper left")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return plotted

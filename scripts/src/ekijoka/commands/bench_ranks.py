@@ -14,7 +14,8 @@ than this machine's 2 cores) count for the bytes only. Writes
                             from the arrival of the ExecutionTime lines), speedup (over
                             the same solver on the fewest ranks), of_stock_speedup (that
                             speed-up over stock's on as many ranks), the time per part
-  OUTDIR/ranks.md           both tables, printed at the end.
+  OUTDIR/ranks.md           both tables, printed at the end
+  OUTDIR/ranks.png          the bytes per rank per exchange, and the speed-ups beside stock's.
 The runs stay in OUTDIR/<exchange|stock>_np<N>/; --reuse reads those already finished."""
 import csv
 import time
@@ -22,7 +23,7 @@ from pathlib import Path
 
 from ..bench.cost import WARMUP
 from .._errors import EkijokaError
-from ..bench.ranks import markdown, run_ranks
+from ..bench.ranks import markdown, plot, run_ranks
 from .bench_settling import foam_env
 
 
@@ -66,6 +67,7 @@ def run(args):
     write_rows(timing, out / "ranks_timing.csv")
     table = markdown(traffic, timing, args.n, args.steps)
     (out / "ranks.md").write_text(table)
+    plot(traffic, timing, out / "ranks.png")
     print(table, end="")
-    print(f"ekijoka: wrote {out}/ranks_traffic.csv, ranks_timing.csv, ranks.md "
+    print(f"ekijoka: wrote {out}/ranks_traffic.csv, ranks_timing.csv, ranks.md, ranks.png "
           f"({time.perf_counter() - start:.0f} s)")
