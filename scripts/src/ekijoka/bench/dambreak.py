@@ -182,6 +182,12 @@ class DamBreakRun:
     def steps(self):
         return len(re.findall(r"^Time = ", self.log, re.M))
 
+    def max_courant(self):
+        """The largest Courant number the log prints (that of the velocity after each step;
+        maxCo sets the step from the one before), nan if none."""
+        co = [float(c) for c in re.findall(r"^Courant Number mean: \S+ max: (\S+)", self.log, re.M)]
+        return max(co) if co else float("nan")
+
     def has_nan(self):
         return bool(re.search(r"\bnan\b", self.log, re.I))
 

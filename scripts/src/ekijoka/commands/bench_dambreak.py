@@ -2,7 +2,9 @@
 air (openfoam-cases/damBreakWaterAir) for each volume-fraction method on several meshes.
 
 Writes OUTDIR/dambreak.csv and dambreak.md (front error, volume drift, bounds of alpha,
-steps, wall time), OUTDIR/surge_front.png (x/a against t sqrt(2g/a) with the experiment),
+largest printed Courant number, steps, wall time), OUTDIR/surge_front.png (x/a against
+t sqrt(2g/a) with the experiment), OUTDIR/volume_and_bounds.png (the water volume's drift
+and alpha's excursion out of [0, 1] against time: the stability test's measures),
 and the accuracy-against-cost summary OUTDIR/pareto.md and pareto.png: error against
 wall time across methods and meshes, the Pareto-optimal runs marked (with --vof-table,
 the rows of the interface-advection benchmarks are folded in)."""
@@ -26,6 +28,8 @@ def add_parser(sub):
                    help=f"of {' '.join(METHODS)} (default: {' '.join(DEFAULT_METHODS)})")
     p.add_argument("--res", nargs="+", type=int, default=[4, 8, 12], help="cells per column width a (default 4 8 12)")
     p.add_argument("--end-time", type=float, default=0.5, help="simulated time [s] (default 0.5: T = 9.3)")
+    p.add_argument("--max-delta-t", type=float, default=1e-3,
+                   help="maxDeltaT [s] (default 1e-3; tests/test_dambreak.py's 0.01 lets maxCo 0.5 set the step)")
     p.add_argument("--set", nargs="*", default=[], metavar="FILE:ENTRY=VALUE",
                    help='extra dictionary entries, e.g. "fvSolution:PIMPLE/densitySmoothing=1"')
     p.add_argument("--label", nargs="+", default=[""],
@@ -79,7 +83,7 @@ def summarise(r: DamBreakRun, label=""):
                 shifted_rms=shifted, shift_T=t0,
                 points=len(err), volume_drift=float(np.max(np.abs(vol[:, 1] / vol[0, 1] - 1))),
                 alpha_min=float(bounds[:, 1].min()), alpha_max=float(bounds[:, 2].max()),
-                steps=r.steps(), end_time=r.end_time(), wall_s=r.wall)
+                max_courant=r.max_courant(), steps=r.steps(), end_time=r.end_time(), wall_s=r.wall)
 
 
 def pareto(rows, key="front_rms"):
@@ -91,11 +95,11 @@ def pareto(rows, key="front_rms"):
 
 def table(rows):
     lines = ["| method | mesh | cells/a | front error rms [a] | front bias [a] | rms after delay [a] | delay T0 | "
-             "volume drift | alpha min | alpha max − 1 | steps | wall time [s] |", "|---" * 12 + "|"]
+             "volume drift | alpha min | alpha max − 1 | max Courant | steps | wall time [s] |", "|---" * 13 + "|"]
     lines += [f"| {r['method']} | {r['mesh']} | {r['cells_per_a']} | {r['front_rms']:.3f} | "
               f"{r['front_bias']:+.3f} | {r['shifted_rms']:.3f} | {r['shift_T']:+.2f} | "
               f"{r['volume_drift']:.1e} | {r['alpha_min']:.1e} | "
-              f"{r['alpha_max'] - 1:+.1e} | {r['steps']} | {r['wall_s']:.0f} |" for r in rows]
+              f"{r['alpha_max'] - 1:+.1e} | {r['max_courant']:.2f} | {r['steps']} | {r['wall_s']:.0f} |" for r in rows]
     return "\n".join(lines) + "\n"
 
 
@@ -121,7 +125,7 @@ def run(args):
         if args.report:
             r = DamBreakRun.read(root, n, method)
         else:
-            r = DamBreakRun.create(root, n, method, end_time=args.end_time, env=env,
+            r = DamBreakRun.create(root, n, method, end_time=args.end_time, env=env, max_delta_t=args.max_delta_t,
                                    fv_solution=extra["fvSolution"], fv_schemes=extra["fvSchemes"])
             r.run(env)
         if r.returncode != 0 or r.has_nan():
@@ -156,8 +160,33 @@ def run(args):
     fig.savefig(out / "surge_front.png", dpi=120)
     plt.close(fig)
 
+    write_volume_and_bounds(out / "volume_and_bounds.png", runs, plt)
     write_pareto(out, rows, args.vof_table, plt)
-    print(f"ekijoka: wrote {out}/dambreak.md, dambreak.csv, surge_front.png, pareto.md, pareto.png")
+    print(f"ekijoka: wrote {out}/dambreak.md, dambreak.csv, surge_front.png, volume_and_bounds.png, "
+          "pareto.md, pareto.png")
+
+
+def write_volume_and_bounds(path, runs, plt):
+    """|V/V0 - 1| and alpha's excursion below 0 or above 1 against time, one line per run:
+    what the stability test bounds (0.1 % and 1e-6), on a log axis, for a conservative,
+    bounded method's are round-off. Zeros are drawn at 1e-16 (a log axis has no zero)."""
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4))
+    for i, (name, r) in enumerate(runs):
+        vol, bounds = r.volume(), r.alpha_bounds()
+        ax.semilogy(vol[:, 0], np.maximum(np.abs(vol[:, 1] / vol[0, 1] - 1), 1e-16), color=f"C{i}", lw=1,
+                    label=f"{name} {r.n} cells/a")
+        out_of = np.maximum(np.maximum(-bounds[:, 1], bounds[:, 2] - 1), 1e-16)
+        bx.semilogy(bounds[:, 0], out_of, color=f"C{i}", lw=1, label=f"{name} {r.n} cells/a")
+    ax.axhline(1e-3, color="k", ls="--", lw=0.8, label="the test's bound (0.1 %)")
+    bx.axhline(1e-6, color="k", ls="--", lw=0.8, label="the test's bound (1e-6)")
+    ax.set(xlabel="t [s]", ylabel="|V / V0 - 1|", title="water volume drift (closed tank)")
+    bx.set(xlabel="t [s]", ylabel="max(-min alpha, max alpha - 1)", title="alpha outside [0, 1]")
+    for a in (ax, bx):
+        a.grid(True, which="both", lw=0.3)
+        a.legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
 
 
 def write_pareto(out, rows, vof_table, plt):
