@@ -169,7 +169,8 @@ def test_bench_ranks_plot_shows_the_tables_numbers(tmp_path):
                for ex, np_, sent in (("allToAll", 1, [0]), ("local", 1, [0]), ("allToAll", 2, [88200, 88200]),
                                      ("local", 2, [1552, 1840]), ("local", 4, [7166, 9082, 9370, 7166]))
                for k, b in enumerate(sent)]
-    timing = [dict(solver=s, kind=k, np=np_, s_per_step=t, speedup=u, load_avg=0.4)
+    timing = [dict(solver=s, kind=k, np=np_, s_per_step=t, speedup=u, of_stock_speedup=u / (1.47 if np_ == 2 else 1),
+                   load_avg=0.4)
               for s, k, np_, t, u in (("interFoam (stock)", "stock", 1, 0.054, 1.0),
                                       ("interFoam (stock)", "stock", 2, 0.0366, 1.47),
                                       ("interIbDemFoam, local", "local", 1, 0.0765, 1.0),
@@ -181,6 +182,7 @@ def test_bench_ranks_plot_shows_the_tables_numbers(tmp_path):
     assert ("bytes", "allToAll", 1) not in plotted     # serial: nothing sent, nothing to draw on a log axis
     assert plotted["speedup", "interIbDemFoam, local", 2] == 1.69
     assert plotted["speedup", "interFoam (stock)", 2] == 1.47
+    assert ("speedup", "interFoam (stock)", 1) not in plotted   # 1 by definition: the axis line
 
 
 @pytest.mark.parametrize("exchange", ["local", "allToAll"])

@@ -120,8 +120,9 @@ def markdown(traffic, timing, n, steps):
 def plot(traffic, timing, path):
     """Left: bytes sent per rank per coupling step against the ranks, one bar per exchange
     (the mean over the ranks; log scale, for allToAll's are ~50 times local's). Right: the
-    speed-up on each rank count, stock interFoam beside each exchange (the section's point:
-    the coupled speed-up against stock's on the same case). Returns the plotted values,
+    speed-up on each rank count above the fewest (1 there by definition), stock interFoam
+    beside each exchange (the section's point: the coupled speed-up against stock's on the
+    same case), each coupled bar labelled with its fraction of stock's. Returns the plotted values,
     {("bytes", exchange, np): mean sent, ("speedup", solver, np): speed-up}, for the tests."""
     import matplotlib
 
@@ -144,11 +145,12 @@ def plot(traffic, timing, path):
                             plotted["bytes", ex, np_]), ha="center", va="bottom", fontsize=7)
     timed = {r["np"] for r in traffic if r["timed"]}
     ax.set_xticks(range(len(nps)), [f"{n}" + ("" if n in timed else " (bytes only)") for n in nps])
+    ax.set_ylim(min(plotted.values(), default=1) / 3, 3 * max(plotted.values(), default=1))
     ax.set(yscale="log", xlabel="ranks", ylabel="sent per rank per coupling step [B]",
            title="the coupling's traffic (mean over the ranks)")
     ax.legend(fontsize=8)
     solvers = list(dict.fromkeys(r["solver"] for r in timing))
-    t_nps = sorted({r["np"] for r in timing})
+    t_nps = sorted({r["np"] for r in timing})[1:]
     width = 0.8 / max(len(solvers), 1)
     for i, solver in enumerate(solvers):
         for j, np_ in enumerate(t_nps):
@@ -156,12 +158,17 @@ def plot(traffic, timing, path):
             if row is not None:
                 plotted["speedup", solver, np_] = row["speedup"]
                 x = j + (i - (len(solvers) - 1) / 2) * width
-                bx.bar(x, row["speedup"], width, color="0.6" if row["kind"] == "stock" else f"C{i - 1}",
+                bx.bar(x, row["speedup"], width, color="0.6" if row["kind"] not in exchanges else f"C{exchanges.index(row['kind'])}",
                        label=solver if j == 0 else None)
-                bx.annotate(f"{row['speedup']:.2f}", (x, row["speedup"]), ha="center", va="bottom", fontsize=7)
+                text = f"{row['speedup']:.2f}" + ("" if row["kind"] == "stock" else
+                                                   f"\n({row['of_stock_speedup']:.2f} of stock's)")
+                bx.annotate(text, (x, row["speedup"]), ha="center", va="bottom", fontsize=7)
     loads = [r["load_avg"] for r in timing if np.isfinite(r.get("load_avg", np.nan))]
+    base = min(r["np"] for r in timing)
+    bx.axhline(1, color="k", lw=0.6, label="no speed-up")
     bx.set_xticks(range(len(t_nps)), [str(n) for n in t_nps])
-    bx.set(xlabel="ranks", ylabel=f"speed-up over {t_nps[0]} rank{'s' if t_nps[0] > 1 else ''}",
+    bx.set_ylim(0, 1.3 * max((r["speedup"] for r in timing), default=1))
+    bx.set(xlabel="ranks", ylabel=f"speed-up over {base} rank{'s' if base > 1 else ''}",
            title="speed-up" + (f" (load average {min(loads):.1f}-{max(loads):.1f})" if loads else ""))
     bx.legend(fontsize=8, loc="upper left")
     fig.tight_layout()
