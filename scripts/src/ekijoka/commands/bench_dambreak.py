@@ -122,6 +122,8 @@ def run(args):
     rows, runs = [], []
     for label, method, n in itertools.product(args.label, args.methods, args.res):
         root = out / "cases" / f"{method}{label}-n{n}"
+        if args.report and len(args.label) > 1 and not root.is_dir():
+            continue    # variants of one method beside the other methods: not every pair was run
         if args.report:
             r = DamBreakRun.read(root, n, method)
         else:
@@ -135,6 +137,9 @@ def run(args):
         rows.append(summarise(r, label))
         print(rows[-1], flush=True)
 
+    if not rows:
+        raise EkijokaError(f"{out}/cases: no run of {' '.join(args.methods)} with the labels asked; "
+                           "fix: run them first (without --report)")
     with (out / "dambreak.csv").open("w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
