@@ -104,10 +104,20 @@ def run(args):
 
     if results:
         t_max = max(r.t.max() for r in results)
-        # one colour per case (experiment dots and runs), one line style per resolution and
-        # variant (load method, --ib), so that the variants of one case tell apart
-        colour = {c: f"C{i}" for i, c in enumerate(args.cases)}
-        style = {v: ["-", "--", ":", "-."][i % 4] for i, v in enumerate(dict.fromkeys(r.variant for r in results))}
+        # several cases: one colour per case (experiment dots and runs), one line style per
+        # resolution and variant (load method, --ib); one case: the experiment black, one
+        # colour per variant and one line style per resolution, so that variants tell apart
+        styles = ["-", "--", ":", "-."]
+        if len(args.cases) > 1:
+            colour = {c: f"C{i}" for i, c in enumerate(args.cases)}
+            variants = list(dict.fromkeys(r.variant for r in results))
+            for r in results:
+                r.colour, r.style = colour[r.case], styles[variants.index(r.variant) % 4]
+        else:
+            colour = {args.cases[0]: "k"}
+            tags = list(dict.fromkeys(r.variant[1] for r in results))
+            for r in results:
+                r.colour, r.style = f"C{tags.index(r.variant[1])}", styles[args.res.index(r.res) % 4]
         fig, ax = plt.subplots(figsize=(7.5, 4.5))
         for case in args.cases:
             ref = tencate_reference(case, "velocity")
@@ -115,7 +125,7 @@ def run(args):
                 ax.plot(ref[:, 0], -ref[:, 1], ".", ms=4, color=colour[case], label=f"{case} experiment")
             ax.axhline(tencate_fluid(case)["u_inf"], color=colour[case], ls=(0, (1, 3)), lw=0.8)  # the paper's u_inf
         for r in results:
-            ax.plot(r.t, -r.vz, style[r.variant], color=colour[r.case], lw=1.2,
+            ax.plot(r.t, -r.vz, r.style, color=r.colour, lw=1.2,
                     label=f"{r.case_label} d/h={r.res:g}")
         ax.set(xlabel="t [s]", ylabel="settling velocity [m/s]", xlim=(0, t_max),
                title="ten Cate et al. (2002) settling sphere")
@@ -129,7 +139,7 @@ def run(args):
             if ref is not None:
                 ax.plot(ref[:, 0], ref[:, 1], ".", ms=4, color=colour[case], label=f"{case} experiment")
         for r in results:
-            ax.plot(r.t, (r.z - D_P / 2) / D_P, style[r.variant], color=colour[r.case], lw=1.2,
+            ax.plot(r.t, (r.z - D_P / 2) / D_P, r.style, color=r.colour, lw=1.2,
                     label=f"{r.case_label} d/h={r.res:g}")
         ax.set(xlabel="t [s]", ylabel="gap to the bottom / d_p", xlim=(0, t_max),
                title="ten Cate et al. (2002) settling sphere")
