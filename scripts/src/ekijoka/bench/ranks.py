@@ -158,8 +158,9 @@ def plot(traffic, timing, path):
             if row is not None:
                 plotted["speedup", solver, np_] = row["speedup"]
                 x = j + (i - (len(solvers) - 1) / 2) * width
-                bx.bar(x, row["speedup"], width, color="0.6" if row["kind"] not in exchanges else f"C{exchanges.index(row['kind'])}",
-                       label=solver if j == 0 else None)
+                # one colour per exchange, as on the left; stock grey
+                colour = f"C{exchanges.index(row['kind'])}" if row["kind"] in exchanges else "0.6"
+                bx.bar(x, row["speedup"], width, color=colour, label=solver if j == 0 else None)
                 text = f"{row['speedup']:.2f}" + ("" if row["kind"] == "stock" else
                                                    f"\n({row['of_stock_speedup']:.2f} of stock's)")
                 bx.annotate(text, (x, row["speedup"]), ha="center", va="bottom", fontsize=7)
