@@ -98,10 +98,10 @@ def continue_to(case, end, env, nprocs):
     return run(cmd, case.root, env)
 
 
-def final_state(case):
+def final_state(case, end=END):
     h = ekijoka.read_particles(case.root / "postProcessing/particles.csv")
     rows = h.at(h.times[-1])
-    assert h.times[-1] == pytest.approx(END)
+    assert h.times[-1] == pytest.approx(end)
     order = np.argsort(rows["id"])
     return (np.column_stack([rows[k][order] for k in "xyz"]),
             np.column_stack([rows[k][order] for k in ("vx", "vy", "vz")]))
@@ -233,6 +233,35 @@ def test_start_time_without_a_liggghts_restart_is_refused(tmp_path, foam_env):
     lines = error_lines(proc)
     assert proc.returncode != 0 and len(lines) == 1, lines
     assert "system/controlDict: startFrom:" in lines[0] and "no LIGGGHTS restart" in lines[0]
+
+
+def test_particles_join_a_fluid_that_ran_alone(tmp_path, foam_env):
+    """The tank run without particles first (particles none: its water settling alone, to
+    t = 0.02), then with its deck and demProperties from that time (startFrom latestTime):
+    the deck's particles start there, under the water as it stands, and move over the next
+    0.02 s as those of the run that had them from t = 0 move over its first 0.02 s (the
+    water at rest in both): positions and velocities to 1e-6."""
+    fresh = tank(tmp_path / "fresh", 0.02)
+    run_solver(fresh.root, foam_env)
+    ref_x, ref_v = final_state(fresh, 0.02)
+
+    case = tank(tmp_path / "joined", 0.02)
+    scene = case.root / "constant/sceneProperties"
+    with_particles = scene.read_text()
+    dem = case.root / "constant/demProperties"
+    dem.rename(case.root / "demProperties.later")
+    scene.write_text(with_particles.replace("particles DEM", "particles none")
+                     .replace("coupling immersedBoundary", "coupling none"))
+    run_solver(case.root, foam_env)
+    assert (case.root / "0.02/uniform/ekijokaCoupling").is_file()
+    (case.root / "demProperties.later").rename(dem)
+    scene.write_text(with_particles)
+    log = continue_to(case, 0.04, foam_env, 1)
+    assert "t = 0.02 was written without particles" in log.stdout
+    x, v = final_state(case, 0.04)
+    print(f"joined at 0.02 against fresh at 0: positions {relative(x, ref_x):.2e}, "
+          f"velocities {relative(v, ref_v):.2e}")
+    assert relative(x, ref_x) < 1e-6 and relative(v, ref_v) < 1e-6
 
 
 # --- the last good state of a run a guard stopped ----------------------------------------

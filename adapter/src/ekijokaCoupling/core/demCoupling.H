@@ -248,8 +248,12 @@ class demCoupling
             //- Directory of the LIGGGHTS restart of a time (the master's)
             fileName restartDir(const word& timeName) const;
 
-            //- The LIGGGHTS restart to start from, or empty (fresh start)
+            //- The LIGGGHTS restart to start from, or empty (fresh start:
+            //  at 0, or at a time the fluid wrote alone)
             fileName findRestart() const;
+
+            //- Whether a time was written by a run without particles
+            bool fluidAloneAt(const word& timeName) const;
 
             //- Update s to the coupling state now (collective); the DEM's
             //  arrays are gathered only when the DEM has run since s

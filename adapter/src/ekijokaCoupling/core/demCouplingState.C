@@ -107,6 +107,15 @@ Foam::fileName Foam::ekijoka::demCoupling::findRestart() const
     const fileName file = restartDir(t.timeName())/"liggghts.restart";
     bool found = Pstream::master() && isFile(file);
     Pstream::scatter(found);
+    if (!found && fluidAloneAt(t.timeName()))
+    {
+        // the fluid ran alone up to here (a tank filled and settled first):
+        // the deck's particles start afresh under the fluid as it stands
+        Info<< "ekijoka: t = " << t.timeName() << " was written without "
+            << "particles (particles none): the deck's particles start there"
+            << endl;
+        return fileName::null;
+    }
     if (!found)
     {
         inputError
@@ -120,6 +129,22 @@ Foam::fileName Foam::ekijoka::demCoupling::findRestart() const
         );
     }
     return file;
+}
+
+
+bool Foam::ekijoka::demCoupling::fluidAloneAt(const word& timeName) const
+{
+    // writeFluidOnlyState's mark: "particles none" in uniform/ekijokaCoupling
+    const fileName file = mesh_.time().path()/timeName/"uniform"/stateName;
+    bool alone = false;
+    if (Pstream::master() && isFile(file))
+    {
+        IFstream is(file);
+        const dictionary d(is);
+        alone = d.getOrDefault<word>("particles", word::null) == "none";
+    }
+    Pstream::scatter(alone);
+    return alone;
 }
 
 
