@@ -49,7 +49,7 @@ def floor_row(width, d_range, seed, z, gap=0.25):
         d.append(di)
         edge = xi + di / 2
     x, d = np.array(x), np.array(d)
-    x += (width - edge) / 2            # the row centred: its ends equally far from the walls
+    x += (width - edge) / 2            # half the room left at the right end moved to the left
     return x, d / 2, np.full(len(x), z), d
 
 
