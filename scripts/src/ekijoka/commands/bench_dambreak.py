@@ -56,31 +56,36 @@ def _extra(sets):
 def shifted_error(r: DamBreakRun):
     """The front error after the best delay T0 of the simulation (within +-1): Martin &
     Moyce's start (the gate's release) is uncertain, and numerical fronts lead it.
-    Returns (rms [a], T0), nan without the reference curve."""
+    Returns (rms [a], T0, largest |Z_sim - Z_exp| / Z_exp at that T0), T0 the one of the
+    least rms; nan without the reference curve."""
     from ..bench.dambreak import A, T_SCALE
     ref = reference()
     if ref is None:
-        return (float("nan"), float("nan"))
+        return (float("nan"), float("nan"), float("nan"))
     tf = r.front()
     T, Z = tf[:, 0] * T_SCALE, tf[:, 1] / A
-    best = (float("inf"), 0.0)
+    best = (float("inf"), 0.0, float("nan"))
     for t0 in np.linspace(-1, 1, 201):
         keep = ref[:, 0] - t0 <= T[-1]
         dz = np.interp(ref[keep, 0] - t0, T, Z, left=1.0) - ref[keep, 1]
-        best = min(best, (float(np.sqrt(np.mean(dz ** 2))), float(t0)))
+        rms = float(np.sqrt(np.mean(dz ** 2)))
+        if rms < best[0]:
+            best = (rms, float(t0), float(np.max(np.abs(dz) / ref[keep, 1])))
     return best
 
 
 def summarise(r: DamBreakRun, label=""):
     err = r.front_error()
-    shifted, t0 = shifted_error(r)
+    shifted, t0, shifted_rel = shifted_error(r)
     vol = r.volume()
     bounds = r.alpha_bounds()
     dz = err[:, 2] - err[:, 1]    # no rows without the reference: nan
     rms, bias = (float(np.sqrt(np.mean(dz ** 2))), float(np.mean(dz))) if len(dz) else (np.nan, np.nan)
     return dict(method=r.method + label, mesh=f"{15 * r.n}x{3 * r.n}", cells_per_a=r.n,
                 front_rms=rms, front_bias=bias,
-                shifted_rms=shifted, shift_T=t0,
+                # the largest pointwise |Z_sim - Z_exp| / Z_exp (the 5 % goal of issue 14)
+                front_max_rel=float(np.max(np.abs(dz) / err[:, 1])) if len(dz) else np.nan,
+                shifted_rms=shifted, shift_T=t0, shifted_max_rel=shifted_rel,
                 points=len(err), volume_drift=float(np.max(np.abs(vol[:, 1] / vol[0, 1] - 1))),
                 alpha_min=float(bounds[:, 1].min()), alpha_max=float(bounds[:, 2].max()),
                 max_courant=r.max_courant(), steps=r.steps(), end_time=r.end_time(), wall_s=r.wall)
@@ -94,12 +99,14 @@ def pareto(rows, key="front_rms"):
 
 
 def table(rows):
-    lines = ["| method | mesh | cells/a | front error rms [a] | front bias [a] | rms after delay [a] | delay T0 | "
-             "volume drift | alpha min | alpha max − 1 | max Courant | steps | wall time [s] |", "|---" * 13 + "|"]
+    lines = ["| method | mesh | cells/a | front error rms [a] | front bias [a] | largest relative error | "
+             "rms after delay [a] | delay T0 | largest relative error after delay | "
+             "volume drift | alpha min | alpha max − 1 | max Courant | steps | wall time [s] |", "|---" * 15 + "|"]
     lines += [f"| {r['method']} | {r['mesh']} | {r['cells_per_a']} | {r['front_rms']:.3f} | "
-              f"{r['front_bias']:+.3f} | {r['shifted_rms']:.3f} | {r['shift_T']:+.2f} | "
+              f"{r['front_bias']:+.3f} | {100 * r['front_max_rel']:.1f} % | {r['shifted_rms']:.3f} | "
+              f"{r['shift_T']:+.2f} | {100 * r['shifted_max_rel']:.1f} % | "
               f"{r['volume_drift']:.1e} | {r['alpha_min']:.1e} | "
-              f"{r['alpha_max'] - 1:+.1e} | {r['max_courant']:.2f} | {r['steps']} | {r['wall_s']:.0f} |" for r in rows]
+              f"{r['alpha_max'] - 1:+.1e} | {r['max_courant']:.2f} | {r['steps']} | {r['wall_s']:.1f} |" for r in rows]
     return "\n".join(lines) + "\n"
 
 
