@@ -8,7 +8,7 @@
 #include "calculatedFvPatchFields.H"
 #include "emptyFvPatchFields.H"
 #include "volPointInterpolation.H"
-#include "fvcSurfaceIntegrate.H"
+#include "emptyFvPatch.H"
 #include "boundBox.H"
 #include "inputError.H"
 
@@ -91,7 +91,12 @@ Foam::CULtangentVof::CULtangentVof
         mesh_,
         dimensionedScalar(dimless, Zero),
         reconstructionPatchTypes(alpha1)
-    )
+    ),
+    gradFaces_(nonEmptyCellFaces(mesh_)),
+    divFlux_(mesh_.nCells()),
+    divPhi_(mesh_.nCells()),
+    waterOut_(mesh_.nCells()),
+    airOut_(mesh_.nCells())
 {
     // Cell widths from the cells' bounding boxes (Cartesian cells)
     vector solved(Zero);
@@ -139,19 +144,52 @@ Foam::wordList Foam::CULtangentVof::reconstructionPatchTypes
 }
 
 
+Foam::labelListList Foam::CULtangentVof::nonEmptyCellFaces
+(
+    const fvMesh& mesh
+)
+{
+    boolList onEmpty(mesh.nFaces(), false);
+    forAll(mesh.boundary(), patchi)
+    {
+        if (isA<emptyFvPatch>(mesh.boundary()[patchi]))
+        {
+            const polyPatch& pp = mesh.boundaryMesh()[patchi];
+            SubList<bool>(onEmpty, pp.size(), pp.start()) = true;
+        }
+    }
+    const cellList& cells = mesh.cells();
+    labelListList faces(cells.size());
+    forAll(cells, celli)
+    {
+        DynamicList<label> keep(cells[celli].size());
+        for (const label facei : cells[celli])
+        {
+            if (!onEmpty[facei])
+            {
+                keep.append(facei);
+            }
+        }
+        faces[celli].transfer(keep);
+    }
+    return faces;
+}
+
+
 void Foam::CULtangentVof::reconstruct()
 {
     // grad(alpha) from the vertex values, in the interface cells only:
     // face value = mean of its points, then Gauss (Youngs' stencil on a
-    // uniform Cartesian mesh). The faces of an empty patch cancel out (and
-    // the empty direction has width 0).
+    // uniform Cartesian mesh). The faces of an empty patch are left out:
+    // on a Cartesian mesh their area is along the empty direction only,
+    // whose width is 0, so they add nothing to the gradient in unit
+    // coordinates.
     tmp<pointScalarField> tpa
     (
         volPointInterpolation::New(mesh_).interpolate(alpha1_)
     );
     const scalarField& pa = tpa().primitiveField();
     const faceList& faces = mesh_.faces();
-    const cellList& cells = mesh_.cells();
     const labelUList& own = mesh_.owner();
     const vectorField& Sf = mesh_.faceAreas();
     const scalarField& V = mesh_.V();
@@ -169,7 +207,7 @@ void Foam::CULtangentVof::reconstruct()
             continue;
         }
         vector grad(Zero);
-        for (const label facei : cells[celli])
+        for (const label facei : gradFaces_[celli])
         {
             const face& f = faces[facei];
             scalar mean = 0;
@@ -232,6 +270,7 @@ void Foam::CULtangentVof::advect()
     const scalar deltaT = mesh_.time().deltaTValue();
 
     alphaPhi_ = dimensionedScalar(alphaPhi_.dimensions(), Zero);
+    scalarField& alpha = alpha1_.primitiveFieldRef();
     for (const label s : sweeps_.order())
     {
         const surfaceScalarField phiS(sweeps_.flux(phi_, s));
@@ -239,15 +278,51 @@ void Foam::CULtangentVof::advect()
         tmp<surfaceScalarField> tflux(sweepFlux(phiS));
         limitOutflow(phiS, tflux.ref());
 
-        alpha1_.primitiveFieldRef() -=
-            deltaT
-           *(
-                fvc::surfaceIntegrate(tflux())().primitiveField()
-              - indicator*fvc::surfaceIntegrate(phiS)().primitiveField()
-            );
+        divergences(tflux(), phiS);
+        forAll(alpha, celli)
+        {
+            alpha[celli] -=
+                deltaT*(divFlux_[celli] - indicator[celli]*divPhi_[celli]);
+        }
         alpha1_.correctBoundaryConditions();
         alphaPhi_ += tflux();
     }
+}
+
+
+void Foam::CULtangentVof::divergences
+(
+    const surfaceScalarField& flux,
+    const surfaceScalarField& phiS
+) const
+{
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    const scalarField& fluxI = flux.primitiveField();
+    const scalarField& phiI = phiS.primitiveField();
+    divFlux_ = 0;
+    divPhi_ = 0;
+    forAll(own, facei)
+    {
+        divFlux_[own[facei]] += fluxI[facei];
+        divFlux_[nei[facei]] -= fluxI[facei];
+        divPhi_[own[facei]] += phiI[facei];
+        divPhi_[nei[facei]] -= phiI[facei];
+    }
+    forAll(mesh_.boundary(), patchi)
+    {
+        const labelUList& faceCells = mesh_.boundary()[patchi].faceCells();
+        const scalarField& fp = flux.boundaryField()[patchi];
+        const scalarField& php = phiS.boundaryField()[patchi];
+        forAll(faceCells, i)
+        {
+            divFlux_[faceCells[i]] += fp[i];
+            divPhi_[faceCells[i]] += php[i];
+        }
+    }
+    const tmp<DimensionedField<scalar, volMesh>> tV(mesh_.Vsc());
+    divFlux_ /= tV().field();
+    divPhi_ /= tV().field();
 }
 
 

@@ -137,6 +137,15 @@ class CULtangentVof
         //- Offset d of the profile
         volScalarField offset_;
 
+        //- The faces of each cell that the gradient sums, those on empty
+        //  patches left out (their area has no solved component), found
+        //  once: reconstruct() runs every sweep
+        labelListList gradFaces_;
+
+        //- Scratch fields of a sweep (cell divergences, outflows), kept to
+        //  save their allocation every sweep
+        mutable scalarField divFlux_, divPhi_, waterOut_, airOut_;
+
 
     // Private Member Functions
 
@@ -144,8 +153,19 @@ class CULtangentVof
         //  empty ones, calculated elsewhere
         static wordList reconstructionPatchTypes(const volScalarField& alpha1);
 
+        //- The cells' non-empty faces (gradFaces_)
+        static labelListList nonEmptyCellFaces(const fvMesh& mesh);
+
         //- Normals and offsets from the current alpha
         void reconstruct();
+
+        //- Cell divergences of flux and phiS (fvc::surfaceIntegrate's sums
+        //  and order, both in one pass and without temporary fields)
+        void divergences
+        (
+            const surfaceScalarField& flux,
+            const surfaceScalarField& phiS
+        ) const;
 
         //- Volume fraction F (of the upwind cell) through a face: the
         //  cell's alpha, normal and offset, the sweep axis s, whether the

@@ -153,7 +153,10 @@ void Foam::CULtangentVof::limitOutflow
     const labelUList& nei = mesh_.neighbour();
     const scalarField& phiI = phiS.primitiveField();
     scalarField& fluxI = flux.primitiveFieldRef();
-    scalarField waterOut(mesh_.nCells(), 0), airOut(mesh_.nCells(), 0);
+    scalarField& waterOut = waterOut_;
+    scalarField& airOut = airOut_;
+    waterOut = 0;
+    airOut = 0;
     auto addOut = [&](const label c, const scalar ph, const scalar f)
     {
         waterOut[c] += mag(f);
