@@ -188,6 +188,17 @@ class DamBreakRun:
         co = [float(c) for c in re.findall(r"^Courant Number mean: \S+ max: (\S+)", self.log, re.M)]
         return max(co) if co else float("nan")
 
+    def cpu_time(self):
+        """The solver's own CPU time (its last ExecutionTime), nan if it printed none: less
+        sensitive to the other jobs on a shared machine than the wall time."""
+        t = re.findall(r"^ExecutionTime = (\S+) s", self.log, re.M)
+        return float(t[-1]) if t else float("nan")
+
+    def pressure_iterations(self):
+        """The linear solver's iterations on p_rgh over the run: most of a dam break's cost,
+        and no noise."""
+        return sum(int(n) for n in re.findall(r"Solving for p_rgh,.*No Iterations (\d+)", self.log))
+
     def has_nan(self):
         return bool(re.search(r"\bnan\b", self.log, re.I))
 

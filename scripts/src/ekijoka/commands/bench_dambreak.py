@@ -1,8 +1,9 @@
 """ekijoka bench-dambreak OUTDIR: the Martin & Moyce (1952) dam break with real water and
 air (openfoam-cases/damBreakWaterAir) for each volume-fraction method on several meshes.
 
-Writes OUTDIR/dambreak.csv and dambreak.md (front error, volume drift, bounds of alpha,
-largest printed Courant number, steps, wall time), OUTDIR/surge_front.png (x/a against
+Writes OUTDIR/dambreak.csv and dambreak.md (front error, rms and largest relative, raw and
+after the fitted start delay; volume drift, bounds of alpha, largest printed Courant number,
+steps, pressure iterations, wall and CPU time), OUTDIR/surge_front.png (x/a against
 t sqrt(2g/a) with the experiment), OUTDIR/volume_and_bounds.png (the water volume's drift
 and alpha's excursion out of [0, 1] against time: the stability test's measures),
 and the accuracy-against-cost summary OUTDIR/pareto.md and pareto.png: error against
@@ -88,7 +89,8 @@ def summarise(r: DamBreakRun, label=""):
                 shifted_rms=shifted, shift_T=t0, shifted_max_rel=shifted_rel,
                 points=len(err), volume_drift=float(np.max(np.abs(vol[:, 1] / vol[0, 1] - 1))),
                 alpha_min=float(bounds[:, 1].min()), alpha_max=float(bounds[:, 2].max()),
-                max_courant=r.max_courant(), steps=r.steps(), end_time=r.end_time(), wall_s=r.wall)
+                max_courant=r.max_courant(), steps=r.steps(), end_time=r.end_time(), wall_s=r.wall,
+                cpu_s=r.cpu_time(), p_iterations=r.pressure_iterations())
 
 
 def pareto(rows, key="front_rms"):
@@ -101,12 +103,14 @@ def pareto(rows, key="front_rms"):
 def table(rows):
     lines = ["| method | mesh | cells/a | front error rms [a] | front bias [a] | largest relative error | "
              "rms after delay [a] | delay T0 | largest relative error after delay | "
-             "volume drift | alpha min | alpha max − 1 | max Courant | steps | wall time [s] |", "|---" * 15 + "|"]
+             "volume drift | alpha min | alpha max − 1 | max Courant | steps | p_rgh iterations | wall time [s] | "
+             "CPU time [s] |", "|---" * 17 + "|"]
     lines += [f"| {r['method']} | {r['mesh']} | {r['cells_per_a']} | {r['front_rms']:.3f} | "
               f"{r['front_bias']:+.3f} | {100 * r['front_max_rel']:.1f} % | {r['shifted_rms']:.3f} | "
               f"{r['shift_T']:+.2f} | {100 * r['shifted_max_rel']:.1f} % | "
               f"{r['volume_drift']:.1e} | {r['alpha_min']:.1e} | "
-              f"{r['alpha_max'] - 1:+.1e} | {r['max_courant']:.2f} | {r['steps']} | {r['wall_s']:.1f} |" for r in rows]
+              f"{r['alpha_max'] - 1:+.1e} | {r['max_courant']:.2f} | {r['steps']} | {r['p_iterations']} | "
+              f"{r['wall_s']:.1f} | {r['cpu_s']:.1f} |" for r in rows]
     return "\n".join(lines) + "\n"
 
 
