@@ -5,13 +5,15 @@ physical time at maximum Courant 0.5: the surge crosses the tank (0.53 s), hits 
 wall and runs up it. Every volume-fraction method of interIbDemFoam, and the momentum
 and density options of UEqn.H, must get through without NaN, keep alpha within
 [-1e-6, 1 + 1e-6] when the method is bounded and keep the water volume to 0.1 % when it
-is conservative (the tank is closed, so any change of volume is the method's)."""
+is conservative (the tank is closed, so any change of volume is the method's). Also
+bench-dambreak's pointwise front error, on made-up fronts with known answers."""
 import re
 
 import numpy as np
 import pytest
 
-from ekijoka.bench.dambreak import METHODS, DamBreakRun
+from ekijoka.bench.dambreak import A, METHODS, T_SCALE, DamBreakRun, reference
+from ekijoka.commands.bench_dambreak import summarise
 
 N = 4                 # cells per column width: 60 x 12 cells, h = 14 mm
 END = 1.0             # s of physical time
@@ -115,3 +117,54 @@ def test_cul_momentum_implicit_is_stable_but_diffusive():
     explicit = abs(cul_symbol(c, th16)) ** (16 / c)
     print(f"16-cell wave after one wavelength at c = 0.5: explicit CUL {explicit:.3f}, implicit {implicit:.3f}")
     assert explicit > 0.98 and implicit < 0.35
+
+
+class _FrontOnly(DamBreakRun):
+    """A run that has only a front (Z against T given), for the front measures."""
+
+    def __init__(self, T, Z):
+        super().__init__(root=".", n=8, method="CULtangent")
+        self._tx = np.column_stack([T / T_SCALE, Z * A])
+
+    def front(self):
+        return self._tx
+
+    def volume(self):
+        return np.array([[0.0, 1.0], [0.5, 1.0]])
+
+    def alpha_bounds(self):
+        return np.array([[0.0, 0.0, 1.0]])
+
+    def max_courant(self):
+        return 0.5
+
+    def steps(self):
+        return 1
+
+    def end_time(self):
+        return 0.5
+
+    def cpu_time(self):
+        return 0.0
+
+    def pressure_iterations(self):
+        return 0
+
+
+def test_pointwise_relative_front_error():
+    """bench-dambreak's largest relative error is |Z_sim - Z_exp| / Z_exp at the worst of
+    the experiment's points, raw and at the start delay of the least rms (issue 14's 5 %
+    goal is pointwise). A front 5 % ahead everywhere reads 5 % raw; the experiment's own
+    curve started 0.2 earlier reads 0 after the delay, found as T0 = +0.2 (the fit's grid
+    is 0.01). Tolerances: round-off of the interpolation, and the T0 grid."""
+    ref = reference()
+    if ref is None:
+        pytest.skip("no Martin & Moyce reference curve (../shared/reference)")
+    # the experiment's points (and those 0.2 earlier) among the samples: no kink cut off
+    T = np.unique(np.concatenate([np.linspace(0, 9.3, 2001), ref[:, 0], ref[:, 0] - 0.2]))
+    ahead = summarise(_FrontOnly(T, 1.05 * np.interp(T, ref[:, 0], ref[:, 1])))
+    assert ahead["front_max_rel"] == pytest.approx(0.05, abs=1e-12)
+    early = summarise(_FrontOnly(T, np.interp(T + 0.2, ref[:, 0], ref[:, 1])))
+    assert early["shift_T"] == pytest.approx(0.2, abs=1e-9)
+    assert early["shifted_max_rel"] < 1e-9 and early["shifted_rms"] < 1e-9
+    assert early["front_max_rel"] > 0.05    # raw, the early start shows
