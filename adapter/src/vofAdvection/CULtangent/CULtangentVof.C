@@ -149,28 +149,30 @@ Foam::labelListList Foam::CULtangentVof::nonEmptyCellFaces
     const fvMesh& mesh
 )
 {
-    boolList onEmpty(mesh.nFaces(), false);
-    forAll(mesh.boundary(), patchi)
+    auto onEmpty = [&mesh](const label facei)
     {
-        if (isA<emptyFvPatch>(mesh.boundary()[patchi]))
-        {
-            const polyPatch& pp = mesh.boundaryMesh()[patchi];
-            SubList<bool>(onEmpty, pp.size(), pp.start()) = true;
-        }
-    }
+        return
+            !mesh.isInternalFace(facei)
+         && isA<emptyFvPatch>
+            (
+                mesh.boundary()[mesh.boundaryMesh().whichPatch(facei)]
+            );
+    };
     const cellList& cells = mesh.cells();
     labelListList faces(cells.size());
     forAll(cells, celli)
     {
-        DynamicList<label> keep(cells[celli].size());
+        labelList& keep = faces[celli];
+        keep = cells[celli];
+        label nKeep = 0;
         for (const label facei : cells[celli])
         {
-            if (!onEmpty[facei])
+            if (!onEmpty(facei))
             {
-                keep.append(facei);
+                keep[nKeep++] = facei;
             }
         }
-        faces[celli].transfer(keep);
+        keep.resize(nKeep);
     }
     return faces;
 }
