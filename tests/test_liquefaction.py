@@ -236,3 +236,20 @@ def test_reconsolidation_recovers_terzaghis_time_constant():
     assert r is not None and r["points"] >= 3
     assert r["tau"] == pytest.approx(4 * H**2 / (np.pi**2 * c_v), rel=0.02)
     assert r["ratio"] == pytest.approx(1.0, rel=0.02)
+
+
+def test_thicker_stress_layers_weigh_the_deck_layers_by_overlap():
+    """ekijoka liquefaction --layer: sigma'_v over 8 mm about a piezometer on the deck's
+    4 mm layers is a quarter of each neighbour and half its own; 12 mm is three whole
+    layers; the default is the piezometer's own layer; a layer reaching
+    past the stress layers is refused in one line naming the fix."""
+    from ekijoka._errors import EkijokaError
+
+    centres = np.arange(0.0, 0.0441, 0.004)
+    w8 = _liquefaction.layer_weights(centres, 0.008, 0.008)
+    assert np.allclose(w8[1:4], [0.25, 0.5, 0.25]) and w8.sum() == pytest.approx(1) and w8[[0, 4]].sum() == 0
+    w12 = _liquefaction.layer_weights(centres, 0.016, 0.012)
+    assert np.allclose(w12[3:6], 1 / 3) and w12.sum() == pytest.approx(1)
+    assert list(_liquefaction.layer_weights(centres, 0.024)) == [float(c == 0.024) for c in np.round(centres, 6)]
+    with pytest.raises(EkijokaError, match="fix: a thinner --layer"):
+        _liquefaction.layer_weights(centres, 0.004, 0.016)

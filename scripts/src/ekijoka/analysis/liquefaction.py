@@ -161,9 +161,28 @@ class BedRecord:
         return self.sigma_v / self.sigma_v0_dem
 
 
-def measure_bed(case, name=None, permeability=None):
+def layer_weights(centres, y, thickness=None):
+    """Weights of the deck's stress layers (equal bins at `centres`) for the mean stress
+    over `thickness` about y: each bin's overlap with it. None: the bin at y alone. A layer
+    two grains thick samples a layered (dense) packing unevenly, as the per-atom stress
+    gives each contact's share to the grains' centres: 8 or 12 mm smooth that."""
+    centres = np.asarray(centres, float)
+    step = centres[1] - centres[0]
+    if thickness is None or thickness <= step * (1 + 1e-9):
+        return (np.abs(centres - y) <= 1e-6).astype(float)
+    lo, hi = y - thickness / 2, y + thickness / 2
+    overlap = np.clip(np.minimum(centres + step / 2, hi) - np.maximum(centres - step / 2, lo), 0, None)
+    if overlap.sum() < thickness * (1 - 1e-9):
+        raise EkijokaError(f"a {thickness * 1e3:g} mm layer about {y * 1e3:g} mm leaves the stress layers "
+                           f"({centres[0] * 1e3:g}-{centres[-1] * 1e3:g} mm); fix: a thinner --layer")
+    return overlap / thickness
+
+
+def measure_bed(case, name=None, permeability=None, layer=None):
     """Measure a finished (or running) bed of the liquefaction scene; permeability: the
-    bed's measured Darcy permeability [m^2] (else Gebart's estimate)."""
+    bed's measured Darcy permeability [m^2] (else Gebart's estimate); layer: the thickness
+    over which sigma'_v is averaged about each piezometer [m] (default: one of the deck's
+    4 mm stress layers; thicker ones weigh the layers by their overlap, see layer_weights)."""
     from foamlib import FoamFile
     from ..readers.dump import read_dump
 
@@ -225,12 +244,13 @@ def measure_bed(case, name=None, permeability=None):
     v_bin = 0.5 * width * (centres[1] - centres[0]) * thick
     sigma_v = np.empty((len(t), len(heights)))
     u_e = np.empty_like(sigma_v)
+    stress = -counts * values[:, :, 1] / v_bin
     for j, (zname, y) in enumerate(zip(zones, heights)):
         b = int(np.argmin(np.abs(centres - y)))
         if abs(centres[b] - y) > 1e-6:
             raise EkijokaError(f"{case}: piezometer {zname} at {y} m is not on a stress layer of "
                                f"DEM/layers.txt (centres {centres[:4]} ...); fix: align them")
-        sigma_v[:, j] = -counts[:, b] * values[:, b, 1] / v_bin
+        sigma_v[:, j] = stress @ layer_weights(centres, y, layer)
         tp, pore = series[zname]
         # the pore pressure averaged over each stress layer's window
         u_e[:, j] = [pore[(tp > ti - window) & (tp <= ti + 1e-12)].mean() - p_hs[j]

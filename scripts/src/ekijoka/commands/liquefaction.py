@@ -26,6 +26,9 @@ def add_parser(sub):
     p.add_argument("--permeability", nargs="+", default=[], metavar="BED=K",
                    help="a bed's Darcy permeability [m^2], e.g. loose=3.7e-8; default: BED/permeability/"
                    "permeability.csv (ekijoka bench-permeability --array sample2d), else Gebart's estimate")
+    p.add_argument("--layer", type=float, default=None, metavar="M",
+                   help="sigma'_v averaged over this thickness about each piezometer [m], e.g. 0.008 "
+                   "(default: the deck's 4 mm stress layer there)")
     p.add_argument("--structures", action="store_true",
                    help="the beds with structures (RUN/loose-structures, RUN/dense-structures: ./Allrun "
                    "-structures); also RUN/structures.csv and plots/liquefaction_structures.png")
@@ -446,7 +449,8 @@ def run(args):
     records = []
     for b in found:
         k = permeability.get(b.name, _liquefaction.measured_permeability(b))
-        records.append(_liquefaction.measure_bed(b, name=b.name if b != run_dir else None, permeability=k))
+        records.append(_liquefaction.measure_bed(b, name=b.name if b != run_dir else None, permeability=k,
+                                                  layer=args.layer))
     write_csv(records, run_dir / "liquefaction.csv")
     write_stiffness_csv(records, run_dir / "stiffness.csv")
     # each bed's decay after the shaking, fitted once for the table and the plot
