@@ -622,26 +622,18 @@ void Foam::ekijoka::demCoupling::evolve(const Time& runTime)
             // 2D: no fluid moves out of the plane, so no added mass there
             // either (as the IB's loads: in-plane force, spin about the
             // normal); an out-of-plane acceleration is LIGGGHTS's own
-            label emptyDir = -1;
-            for (direction d = 0; d < vector::nComponents; ++d)
-            {
-                if (mesh_.geometricD()[d] < 0) emptyDir = d;
-            }
+            const particleStencils& plane = ib_->stencils();
             forAll(cloud_.id, i)
             {
                 if (!owned_[i]) continue;
                 const scalar addedMass =
                     addedDensity_*cloud_.mass(i)/cloud_.density[i];
-                virtualMassForce_[i] = addedMass*(acceleration_[i] - g);
-                virtualMassTorque_[i] =
-                    0.4*addedMass*sqr(cloud_.radius[i])*angularAcceleration_[i];
-                if (emptyDir >= 0)
-                {
-                    virtualMassForce_[i][emptyDir] = 0;
-                    const scalar spin = virtualMassTorque_[i][emptyDir];
-                    virtualMassTorque_[i] = Zero;
-                    virtualMassTorque_[i][emptyDir] = spin;
-                }
+                virtualMassForce_[i] =
+                    plane.inPlane(addedMass*(acceleration_[i] - g));
+                virtualMassTorque_[i] = plane.normalPart
+                (
+                    0.4*addedMass*sqr(cloud_.radius[i])*angularAcceleration_[i]
+                );
             }
             cloud_.force += virtualMassForce_;
             cloud_.torque += virtualMassTorque_;

@@ -208,6 +208,9 @@ public:
         //- Cell size h [m] (0 when the IB is off)
         scalar cellSize() const { return stencils_.cellSize(); }
 
+        //- The particles' stencils (and the plane of a 2D mesh)
+        const particleStencils& stencils() const { return stencils_; }
+
         //- How far outside a particle's surface its near cells' centres
         //  reach [m] (the band, the probes, phiS; 0 when the IB is off)
         scalar reach() const
