@@ -148,6 +148,13 @@ def kill_all_in(root):
             pass
 
 
+def is_time_after(name, t):
+    try:
+        return float(name) > t + 1e-9
+    except ValueError:
+        return False
+
+
 @pytest.mark.parametrize("nprocs", [1, 2], ids=["1rank", "2ranks"])
 def test_killed_run_resumes_like_the_unkilled_one(tmp_path, foam_env, nprocs):
     """kill -9 of the whole run (solver, mpirun) once t = 0.04 is written, and a later time
@@ -157,7 +164,11 @@ def test_killed_run_resumes_like_the_unkilled_one(tmp_path, foam_env, nprocs):
     full = tank(tmp_path / "full", END)
     run_solver(full.root, foam_env, nprocs=nprocs)
 
-    case = tank(tmp_path / "killed", END)
+    # the run to be killed is set to go on well past END, so that the kill always comes
+    # mid-run however fast the machine (on a fast one 20 steps took less than noticing
+    # 0.04 and killing); the times it wrote after 0.04 are then removed, as if the kill had
+    # come just after 0.04, and the run is ended at END again
+    case = tank(tmp_path / "killed", 10 * END)
     run(["blockMesh"], case.root, foam_env)
     script = ["sh", "-c", RUN_EKIJOKA.format(n=nprocs)]
     proc = subprocess.Popen(script, cwd=case.root, env=foam_env, start_new_session=True,
@@ -171,9 +182,13 @@ def test_killed_run_resumes_like_the_unkilled_one(tmp_path, foam_env, nprocs):
     kill_all_in(case.root)
     proc.wait()
     for d in [top] if nprocs == 1 else sorted(case.root.glob("processor*")):
+        for later in (t for t in d.iterdir() if is_time_after(t.name, STOP)):
+            shutil.rmtree(later)
         shutil.rmtree(d / "0.05", ignore_errors=True)
         shutil.copytree(d / "0.04", d / "0.05")
         (d / "0.05/uniform/ekijokaCoupling").unlink()
+    with FoamFile(case.root / "system/controlDict") as ctrl:
+        ctrl["endTime"] = END
 
     again = run(script, case.root, foam_env)
     assert "resuming interIbDemFoam from t = 0.04" in again.stdout
@@ -348,10 +363,10 @@ def test_run_stopped_by_a_guard_resumes_with_its_contact_history(tmp_path, foam_
 FLUID_END = 0.08        # 160 steps of 0.5 ms, written every 0.01 s
 
 
-def dam_break(root):
+def dam_break(root, end=FLUID_END):
     """A water column (20 x 30 mm) collapsing in a 50 mm square tank, 2D, no particles."""
     return BoxCase(root, hi=(0.05, 0.05, 0.005), cells=(30, 30, 1), g=(0.0, -9.81, 0.0), empty_z=True,
-                   dem_properties=None, water_box=((0, 0, 0), (0.02, 0.03, 0.005)), end_time=FLUID_END,
+                   dem_properties=None, water_box=((0, 0, 0), (0.02, 0.03, 0.005)), end_time=end,
                    write_interval=0.01, delta_t=5e-4).write()
 
 
@@ -371,7 +386,9 @@ def test_killed_run_without_particles_resumes_like_the_unkilled_one(tmp_path, fo
     full = dam_break(tmp_path / "full")
     run_solver(full.root, foam_env)
 
-    case = dam_break(tmp_path / "killed")
+    # set to go on past FLUID_END so the kill comes mid-run however fast the machine; the
+    # times after 0.02 are removed as if the kill had come just after it (as above)
+    case = dam_break(tmp_path / "killed", 10 * FLUID_END)
     run(["blockMesh"], case.root, foam_env)
     run(["setFields"], case.root, foam_env)
     script = ["sh", "-c", RUN_EKIJOKA.format(n=1)]
@@ -384,8 +401,12 @@ def test_killed_run_without_particles_resumes_like_the_unkilled_one(tmp_path, fo
         time.sleep(0.02)
     kill_all_in(case.root)
     proc.wait()
+    for later in (t for t in case.root.iterdir() if is_time_after(t.name, 0.02)):
+        shutil.rmtree(later)
+    with FoamFile(case.root / "system/controlDict") as ctrl:
+        ctrl["endTime"] = FLUID_END
     written = sorted(float(p.parent.parent.name) for p in case.root.glob("*/uniform/ekijokaCoupling"))
-    assert written[-1] < FLUID_END, "killed too late: the run had ended"
+    assert written[-1] == pytest.approx(0.02)
     assert "particles" in FoamFile(case.root / "0.02/uniform/ekijokaCoupling")
     half = case.root / "0.0725"       # fields, no marker: as a kill during a write leaves it
     shutil.copytree(case.root / "0.02", half)
