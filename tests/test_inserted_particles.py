@@ -23,9 +23,20 @@ def tank(root, body, end_time, write_every=5):
                    dem_properties=IB).write()
 
 
-def test_an_inserted_particle_settles_as_one_created_at_the_start(tmp_path, foam_env):
-    """fix insert/pack puts a sphere of specific gravity 2 into a viscous liquid at rest
-    after 10 fluid steps; a run that creates the same sphere at the start is the reference.
+# the two region insertions, each putting one sphere in the region once, at DEM step 100
+REGION_INSERTIONS = {
+    "pack": "insert/pack seed 32452867 distributiontemplate pdd insert_every once overlapcheck yes "
+            "all_in no start 100 particles_in_region 1 region insreg",
+    "rate-region": "insert/rate/region seed 32452867 distributiontemplate pdd nparticles 1 "
+                   "particlerate 1000 insert_every 100000 overlapcheck yes all_in no start 100 region insreg",
+}
+
+
+@pytest.mark.parametrize("insertion", list(REGION_INSERTIONS), ids=list(REGION_INSERTIONS))
+def test_an_inserted_particle_settles_as_one_created_at_the_start(tmp_path, foam_env, insertion):
+    """fix insert/pack (or insert/rate/region) puts a sphere of specific gravity 2 into a
+    viscous liquid at rest after 10 fluid steps; a run that creates the same sphere at the
+    start is the reference.
     With the virtual mass given to the inserted sphere too, it reports its own density and
     its velocity history matches the reference's to 2 % of the settling speed (the inserted
     one falls one DEM step before the fluid sees it); before, its density read 500 kg/m^3
@@ -36,7 +47,7 @@ def test_an_inserted_particle_settles_as_one_created_at_the_start(tmp_path, foam
     inserted = tank(tmp_path / "inserted", f"""region insreg block {box} units box volume_limit 1e-14
 fix pts all particletemplate/sphere 15485863 atom_type 1 density constant {RHO_S!r} radius constant {D / 2!r}
 fix pdd all particledistribution/discrete 32452843 1 pts 1.0
-fix ins all insert/pack seed 32452867 distributiontemplate pdd insert_every once overlapcheck yes all_in no start 100 particles_in_region 1 region insreg
+fix ins all {REGION_INSERTIONS[insertion]}
 """, settle + 10 * DT)
     run_solver(inserted.root, foam_env, solver="pimpleIbDemFoam")
     ins = read_particles(inserted.root / "postProcessing/particles.csv").trajectory(1)
