@@ -174,8 +174,11 @@ def test_killed_run_resumes_like_the_unkilled_one(tmp_path, foam_env, nprocs):
     proc = subprocess.Popen(script, cwd=case.root, env=foam_env, start_new_session=True,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     top = case.root / ("processor0" if nprocs > 1 else "")
+    # every rank's 0.04 whole (each writes its own marker last)
+    markers = [case.root / (f"processor{i}" if nprocs > 1 else "") / "0.04/uniform/ekijokaCoupling"
+               for i in range(nprocs)]
     deadline = time.monotonic() + 600
-    while not (top / "0.04/uniform/ekijokaCoupling").is_file():
+    while not all(m.is_file() for m in markers):
         assert proc.poll() is None, "the run ended before it could be killed"
         assert time.monotonic() < deadline, "t = 0.04 was never written"
         time.sleep(0.05)
