@@ -253,3 +253,18 @@ def test_thicker_stress_layers_weigh_the_deck_layers_by_overlap():
     assert list(_liquefaction.layer_weights(centres, 0.024)) == [float(c == 0.024) for c in np.round(centres, 6)]
     with pytest.raises(EkijokaError, match="fix: a thinner --layer"):
         _liquefaction.layer_weights(centres, 0.004, 0.016)
+
+
+def test_packing_profile_of_a_square_lattice_is_pi_over_4_in_every_band():
+    """Rows of touching 2 mm disks stacked on the floor: every 4 mm band holds two whole
+    rows, pi/4 of its area, and the band through the top row's half is left out."""
+    r, width, rows = 0.001, 0.2, 7
+    x, y = np.meshgrid(r + 2 * r * np.arange(100), r + 2 * r * np.arange(rows))
+    frame = {"x": x.ravel(), "y": y.ravel(), "radius": np.full(x.size, r)}
+    centres, phi = _liquefaction.packing_profile(frame, width)
+    assert np.allclose(centres, [0.002, 0.006, 0.010])        # 14 mm high: three whole bands
+    assert np.allclose(phi, np.pi / 4, rtol=1e-12)
+    # a gap (the second row missing) halves the first band
+    keep = y.ravel() != 3 * r
+    centres, phi = _liquefaction.packing_profile({k: v[keep] for k, v in frame.items()}, width)
+    assert phi[0] == pytest.approx(np.pi / 8, rel=1e-12) and np.allclose(phi[1:], np.pi / 4)

@@ -82,6 +82,20 @@ def bed_surface(frame, width, columns=20):
     return float(np.mean(tops))
 
 
+def packing_profile(frame, width, band=0.004, margin=0.1):
+    """(band centres, area fractions): the bed's area fraction in horizontal bands from
+    the floor up to the last whole band below its surface, of the grains whose centres
+    lie in the middle (1 - 2 margin) of the width (the side walls' own layering left
+    out). A deposit packs denser where it bears more (a tenth of r_u per 0.8 % of packing
+    in the loose bed): this says whether a bed is as loose at the bottom as in its core."""
+    x, y, r = frame["x"], frame["y"], frame["radius"]
+    mid = (x > margin * width) & (x < (1 - margin) * width)
+    lows = np.arange(int(bed_surface(frame, width) / band + 1e-9)) * band
+    solid = np.array([(area_above(y[mid], r[mid], lo) - area_above(y[mid], r[mid], lo + band)).sum()
+                      for lo in lows])
+    return lows + band / 2, solid / ((1 - 2 * margin) * width * band)
+
+
 # contacts from the dump's positions: any overlap (a linear spring carries force exactly
 # while its grains overlap). On a small bed this count equals LIGGGHTS's contact/atom
 # grain for grain; a threshold would miss the liquefied bed's barely loaded contacts,
@@ -151,6 +165,7 @@ class BedRecord:
     overburden: np.ndarray = None  # (time, depth) buoyant weight above the piezometer now
                                    # over that at rest (the grains settle past it)
     stiffness: dict = None      # the core's G and V_s at surface_t (shear_modulus.bed_stiffness)
+    packing: tuple = None       # (band centres [m], area fractions) at rest (packing_profile)
 
     @property
     def r_u(self):
@@ -279,7 +294,7 @@ def measure_bed(case, name=None, permeability=None, layer=None):
     stiffness["first_mode"] = stiffness["V_s"][max(k0, 0)] / (4 * surface0)
     return BedRecord(name, shaking, t, heights, surface0 - heights, u_e, sigma_v, sigma_v0_fluid,
                      sigma_v0_dem, times, surface, solid_fraction, drain, case, contacts, overburden,
-                     stiffness)
+                     stiffness, packing=packing_profile(rest, width))
 
 
 def drainage(case, solid_fraction, c, radius, mu, height, frequency, rho_f=RHO_W, g=G, k=None,

@@ -149,6 +149,11 @@ def goal_table(records, decays):
             ends = ", ".join(f"{w:.3f}" for w in rec.overburden[-1])
             out.append(f"\n{rec.name}: w, the buoyant weight above each piezometer over that at rest "
                        f"(grains settle past it), at {rec.t[-1]:.2f} s: {ends} (deepest first)")
+        if rec.packing is not None:
+            centres, phi = rec.packing
+            bands = ", ".join(f"{f:.3f}" for f in phi)
+            out.append(f"{rec.name}: area fraction at rest in {(centres[1] - centres[0]) * 1e3:.0f} mm bands "
+                       f"from the floor up (the middle 80 % of the width): {bands}")
         if rec.stiffness is not None:
             out.append(stiffness_line(rec))
         d = rec.drainage
