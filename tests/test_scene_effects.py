@@ -41,15 +41,16 @@ def grains_deck(footer=""):
             + footer)
 
 
-def grains_case(root, scene=None, props='deck "DEM/in.liggghts";\n', deck=None):
+def grains_case(root, scene=None, props='deck "DEM/in.liggghts";\n', deck=None, write_interval=0.05,
+                end_time=GRAINS_END):
     """A grains-only case: no mesh, no fields; system/controlDict sets the run."""
     root.mkdir(parents=True)
     foam_file(root / "constant/sceneProperties", scene if scene is not None else
               "fluid none;\nparticles DEM;\ncoupling none;\ngravity (2.943 0 -9.81);\n")
     foam_file(root / "constant/demProperties", props)
     foam_file(root / "system/controlDict", f"""application demFoam;
-startFrom startTime; startTime 0; stopAt endTime; endTime {GRAINS_END!r}; deltaT {GRAINS_DELTA_T!r};
-writeControl runTime; writeInterval 0.05;
+startFrom startTime; startTime 0; stopAt endTime; endTime {end_time!r}; deltaT {GRAINS_DELTA_T!r};
+writeControl runTime; writeInterval {write_interval!r};
 """)
     (root / "DEM").mkdir()
     (root / "DEM/in.liggghts").write_text(deck if deck is not None else grains_deck())
@@ -82,7 +83,11 @@ def progress(log):
 @pytest.fixture(scope="module")
 def grains(tmp_path_factory, foam_env):
     root = tmp_path_factory.mktemp("grains")
-    case = grains_case(root / "demFoam")
+    # no write time within the run: a write's DEM restart sets LIGGGHTS up again, which
+    # changes the order of its sums (a pile of grains is chaotic: a few steps later the
+    # last digits differ, by the end 0.3 m/s, as standalone LIGGGHTS's own "run 5000"
+    # then "run 10000" differs from "run 15000")
+    case = grains_case(root / "demFoam", write_interval=1.0)
     proc = run(["demFoam"], case, foam_env)
     # the same deck, run by the standalone LIGGGHTS for the same number of steps
     alone = root / "liggghts"
@@ -108,7 +113,8 @@ def test_grains_only_scene_has_no_mesh_no_fluid_and_zero_fluid_time(grains):
     assert "ekijoka: scene: fluid none, particles DEM, coupling none" in log
     assert "active parts: fluid off, DEM LIGGGHTS" in log
     assert not (case / "constant/polyMesh").exists()
-    # nothing but the deck's own output is written: no time directories, no fields
+    # nothing but the deck's own output is written (no write time in the run): no time
+    # directories, no fields
     assert sorted(p.name for p in case.iterdir()) == ["DEM", "constant", "log.liggghts", "system"]
     rows = step_times(log)
     assert len(rows) == round(GRAINS_END / GRAINS_DELTA_T)
@@ -265,6 +271,55 @@ def test_bad_grains_only_scene_is_refused(tmp_path, foam_env, scene, props, word
 def test_grains_only_deck_with_coupling_fixes_is_refused(tmp_path, foam_env):
     case = grains_case(tmp_path / "g", deck=grains_deck(DECK_FOOTER.replace("fix integr all nve/sphere\n", "")))
     refused(run(["demFoam"], case, foam_env, check=False), "fix couple/cfd", "no fluid to couple to")
+
+
+def restart_grains_deck():
+    """grains_deck with the restart convention: a restarted run reads the solver's restart
+    instead of creating the box and the grains; the contacts, walls and dumps follow in
+    both cases."""
+    lines = grains_deck().splitlines(keepends=True)
+    creates = ("region box", "create_box", "lattice", "region blob", "create_atoms", "set group")
+    start = lines.index("units si\n") + 1
+    head, rest = lines[:start], lines[start:]
+    create = [l for l in rest if l.startswith(creates)]
+    settings = [l for l in rest if not l.startswith(creates)]
+    return "".join(head + ['if "${restart} == 1" then "jump SELF restarted"\n'] + create
+                   + ["jump SELF settings\n", "label restarted\n", "read_restart ${restartFile}\n",
+                      "label settings\n"] + settings)
+
+
+def test_grains_only_run_resumes_from_its_latest_write_like_the_one_never_stopped(tmp_path, foam_env):
+    """demFoam keeps the DEM state at each write time (uniform/liggghts.restart, then the
+    mark of a whole time); stopped at 0.1 s and run again by runEkijoka (a case's Allrun
+    after a kill or a later endTime), it resumes there and ends as the run never stopped
+    does, which wrote the same times: the grains to 1e-10 of their largest speed."""
+    full = grains_case(tmp_path / "full", deck=restart_grains_deck())
+    run(["demFoam"], full, foam_env)
+    case = grains_case(tmp_path / "part", deck=restart_grains_deck(), end_time=0.1)
+    script = ["sh", "-c", '. "$WM_PROJECT_DIR/bin/tools/RunFunctions" && . "$1" && runEkijoka',
+              "sh", str(REPO / "scripts/caseFunctions")]
+    subprocess.run(script, cwd=case, env=foam_env, check=True, capture_output=True)
+    assert sorted(p.parent.parent.name for p in case.glob("*/uniform/ekijokaCoupling")) == ["0.05", "0.1"]
+    foam_file(case / "system/controlDict", (case / "system/controlDict").read_text()
+              .split("FoamFile", 1)[-1].split("}", 1)[-1].replace("endTime 0.1;", f"endTime {GRAINS_END!r};"))
+    again = subprocess.run(script, cwd=case, env=foam_env, check=True, capture_output=True, text=True)
+    assert "resuming demFoam from t = 0.1" in again.stdout, again.stdout[-2000:]
+    assert "ekijoka: restart from t = 0.1" in (case / "log.demFoam").read_text()
+    # the resumed run's dump has the final frame only (the deck's dump starts again)
+    ours, (start, theirs) = read_frames(case / "DEM/final.dump")[-1], read_frames(full / "DEM/final.dump")
+    assert np.abs(theirs[:, 1:4] - start[:, 1:4]).max() > 0.01          # they fell and piled up
+    speed = np.abs(theirs[:, 4:7]).max()
+    print("resumed against never stopped:", np.abs(ours - theirs).max() / speed)
+    assert np.abs(ours[:, 1:] - theirs[:, 1:]).max() < 1e-10 * speed
+
+
+def test_grains_only_start_without_a_restart_is_refused(tmp_path, foam_env):
+    case = grains_case(tmp_path / "g")
+    foam_file(case / "system/controlDict", (case / "system/controlDict").read_text()
+              .split("FoamFile", 1)[-1].split("}", 1)[-1].replace("startTime 0;", "startTime 0.05;"))
+    (case / "0.05").mkdir()
+    refused(run(["demFoam"], case, foam_env, check=False), "startFrom", "no LIGGGHTS restart",
+            "startFrom latestTime")
 
 
 @pytest.mark.parametrize("fluid, app", [("none", "demFoam"), ("singlePhase", "pimpleIbDemFoam"),

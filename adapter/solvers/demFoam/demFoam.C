@@ -9,7 +9,8 @@ Description
     in steps of deltaT, with no mesh and no fluid fields. Prints the active
     parts, each step's time split (fluid, exchange and IB are 0) and the
     progress. The positions are those of LIGGGHTS run standalone on the
-    same deck (see demOnlyRun.H).
+    same deck (see demOnlyRun.H). Each write time keeps the DEM state
+    (uniform/liggghts.restart), so that a stopped or killed run resumes.
 
 Usage
     demFoam (serial: LIGGGHTS's own MPI decomposition is not used here)
@@ -41,13 +42,14 @@ int main(int argc, char *argv[])
 
     Info<< "\nStarting time loop\n" << endl;
 
-    // running(), not run(): no function objects (they need a mesh, and their
-    // state would write time directories)
+    // no runTime.run(): no function objects (they need a mesh); the time
+    // directories hold the DEM restarts only (demOnlyRun::write)
     while (runTime.value() < runTime.endTime().value() - 0.5*runTime.deltaTValue())
     {
         ++runTime;
         Info<< "Time = " << runTime.timeName() << endl;
         dem.evolve(runTime);
+        if (runTime.writeTime()) dem.write(runTime);
         dem.endStep(runTime);
     }
 

@@ -1,6 +1,8 @@
 #include "demOnlyRun.H"
 #include "deckFile.H"
 #include "IOdictionary.H"
+#include "OFstream.H"
+#include "IFstream.H"
 #include <algorithm>
 #include <cmath>
 
@@ -39,7 +41,39 @@ Foam::ekijoka::demOnlyRun::demOnlyRun
     const fileName caseDir = runTime.globalPath();
     const fileName deck = readDeck(dict, dictFile_, caseDir, deckName_);
 
-    dem_.reset(new liggghtsDriver(deck, caseDir/"log.liggghts"));
+    // a start after 0 continues a run that wrote its DEM state there
+    fileName restart;
+    if (runTime.startTime().value() > 0)
+    {
+        restart = runTime.timePath()/"uniform"/"liggghts.restart";
+        if (!isFile(restart))
+        {
+            inputError
+            (
+                "system/controlDict", "startFrom",
+                "the start time " + runTime.timeName() + " has no LIGGGHTS "
+                "restart (" + runTime.timeName() + "/uniform/liggghts.restart)",
+                "start from a time demFoam wrote (startFrom latestTime) or from 0"
+            );
+        }
+    }
+    dem_.reset(new liggghtsDriver(deck, caseDir/"log.liggghts", restart));
+    if (restart.size() && dem_->step() == 0)
+    {
+        inputError
+        (
+            deckName_, "read_restart",
+            "restarting from " + restart + ", but the deck created its "
+            "particles afresh (the DEM step is 0)",
+            "make the deck read_restart ${restartFile} when ${restart} is 1 "
+            "and skip its create_box/create_atoms then (README: Restart)"
+        );
+    }
+    if (restart.size())
+    {
+        Info<< "ekijoka: restart from t = " << runTime.timeName() << " ("
+            << restart << ")" << endl;
+    }
     if (dem_->hasCouplingFix())
     {
         inputError
@@ -49,6 +83,21 @@ Foam::ekijoka::demOnlyRun::demOnlyRun
         );
     }
     dem_->run(0);
+    if (restart.size())
+    {
+        // the set-up recomputed the forces from the restart, without the
+        // last step's tangential-history update: put back those the stopped
+        // run would have started its next step with (a pile of grains is
+        // chaotic, and that difference grew to 0.2 m/s in 0.05 s)
+        dem_->setUp();
+        IFstream is(runTime.timePath()/"uniform"/"ekijokaCoupling");
+        const dictionary state(is);
+        for (const char* name : {"f", "torque"})
+        {
+            const scalarList values(state.get<scalarList>(word(std::string("dem_") + name)));
+            dem_->scatter(name, std::vector<double>(values.begin(), values.end()));
+        }
+    }
     demTimeStep_ = dem_->timeStep();
     scene.checkDeckGravity(dem_(), deckName_);
 
@@ -86,6 +135,33 @@ void Foam::ekijoka::demOnlyRun::evolve(const Time& runTime)
     stepTimes::scope t(times_, stepTimes::dem);
     if (n > 0) dem_->run(n);
     steps_ += n;
+}
+
+
+void Foam::ekijoka::demOnlyRun::write(const Time& runTime)
+{
+    stepTimes::scope t(times_, stepTimes::output);
+    const fileName dir = runTime.timePath()/"uniform";
+    mkDir(dir);
+    dem_->writeRestart(dir/"liggghts.restart");
+    // the mark last, renamed when complete (scripts/caseFunctions: resumeTime)
+    const fileName partial = dir/"ekijokaCoupling.writing";
+    {
+        OFstream os(partial);
+        os.precision(17);
+        os  << "FoamFile { version 2.0; format ascii; class dictionary; "
+            << "object ekijokaCoupling; }\n"
+            << "time " << runTime.value() << ";\n"
+            << "particles DEM;\n"
+            << "fluid none;\n";
+        // the forces the next step starts with, 3 per tag from 1
+        for (const char* name : {"f", "torque"})
+        {
+            const std::vector<double> values = dem_->gather(name);
+            os.writeEntry(word(std::string("dem_") + name), scalarList(values.begin(), values.end()));
+        }
+    }
+    mv(partial, dir/"ekijokaCoupling");
 }
 
 

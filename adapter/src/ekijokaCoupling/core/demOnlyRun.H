@@ -16,6 +16,13 @@ Description
     dumps are the output. It needs no coupling fixes (fix couple/cfd is
     refused: nothing is coupled).
 
+    Restart: at each write time of system/controlDict the DEM state goes to
+    <time>/uniform/liggghts.restart, then the mark uniform/ekijokaCoupling
+    (written last: a time with it is whole), as the coupled solvers write
+    them; a run started from a later time (startFrom latestTime, or
+    runEkijoka after a kill) reads that restart through the deck's restart
+    variables, as a coupled run does (README, Restart).
+
 Usage
     constant/demProperties of a grains-only scene:
     \verbatim
@@ -69,6 +76,9 @@ public:
 
         //- After ++runTime: advance the DEM by deltaT
         void evolve(const Time& runTime);
+
+        //- At a write time: the DEM restart and the mark of a whole time
+        void write(const Time& runTime);
 
         //- Print this step's time split and the progress line
         void endStep(const Time& runTime);
