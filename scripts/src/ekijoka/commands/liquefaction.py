@@ -252,7 +252,10 @@ def plot_reconsolidation(records, decays, out):
                     label=f"{rec.name}: Terzaghi, tau {r['tau_terzaghi']:.3f} s")
     ax.set(xlabel="time [s]", ylabel="mean r_u at the piezometers", ylim=(1e-2, 1.5),
            title="after the shaking: the excess pressure drains")
-    ax.legend(fontsize=7)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=7)
+    else:   # a run that ends while shaken (-test) has no decay to fit
+        ax.text(0.5, 0.5, "no decay after the shaking to fit", transform=ax.transAxes, ha="center")
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
