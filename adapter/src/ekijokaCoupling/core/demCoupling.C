@@ -1,4 +1,5 @@
 #include "demCoupling.H"
+#include "restartMark.H"
 #include "periodicLattice.H"
 #include "dictionaryChecks.H"
 #include "deckFile.H"
@@ -176,17 +177,7 @@ void Foam::ekijoka::demCoupling::read(const dictionary& dict)
             "'fix cfd2 all couple/cfd/force transfer_density yes'"
         );
     }
-    if (restartFile_.size() && dem_->step() == 0)
-    {
-        inputError
-        (
-            deckName_, "read_restart",
-            "restarting from " + restartFile_ + ", but the deck created its "
-            "particles afresh (the DEM step is 0)",
-            "make the deck read_restart ${restartFile} when ${restart} is 1 "
-            "and skip its create_box/create_atoms then (README: Restart)"
-        );
-    }
+    checkDeckReadsRestart(deckName_, restartFile_, dem_->step());
     dem_->run(0);
     demTimeStep_ = dem_->timeStep();
     scene_.checkDeckGravity(dem_(), deckName_);

@@ -3,6 +3,7 @@
 
 #include "demCoupling.H"
 #include "dictionaryChecks.H"
+#include "restartMark.H"
 #include "OFstream.H"
 #include "IFstream.H"
 #include "OSspecific.H"
@@ -28,8 +29,6 @@ std::vector<double> fromField(const Foam::vectorField& f)
     }
     return a;
 }
-
-const char* const stateName = "ekijokaCoupling";
 
 //- Every rank's list, on every rank (collective)
 template<class Container>
@@ -62,26 +61,6 @@ Foam::List<Foam::scalarField> allRanks(const std::vector<double>& mine)
 std::vector<double> toStd(const Foam::scalarField& f)
 {
     return std::vector<double>(f.begin(), f.end());
-}
-
-//- Write a time's coupling state (entries(os) its body) into dir, at full
-//  precision whatever the case's writePrecision (a restart continues the
-//  run it stopped). It is written last, under a temporary name renamed when
-//  complete: a time directory with it is whole (a run killed while writing
-//  leaves none, and resumes from the time before: scripts/caseFunctions)
-template<class Entries>
-void writeWhole(const Foam::fileName& dir, const Entries& entries)
-{
-    Foam::mkDir(dir);
-    const Foam::fileName partial = dir/(Foam::word(stateName) + ".writing");
-    {
-        Foam::OFstream os(partial);
-        os.precision(17);
-        os  << "FoamFile { version 2.0; format ascii; class dictionary; object "
-            << stateName << "; }\n";
-        entries(os);
-    }
-    Foam::mv(partial, dir/stateName);
 }
 
 } // End anonymous namespace
@@ -135,7 +114,7 @@ Foam::fileName Foam::ekijoka::demCoupling::findRestart() const
 bool Foam::ekijoka::demCoupling::fluidAloneAt(const word& timeName) const
 {
     // writeFluidOnlyState's mark: "particles none" in uniform/ekijokaCoupling
-    const fileName file = mesh_.time().path()/timeName/"uniform"/stateName;
+    const fileName file = mesh_.time().path()/timeName/"uniform"/restartMarkName();
     bool alone = false;
     if (Pstream::master() && isFile(file))
     {
@@ -254,7 +233,7 @@ void Foam::ekijoka::demCoupling::writeState
 
     // every rank its own share (processorN/<time>/uniform), last
     const fileName mine = mesh_.time().path()/timeName/"uniform";
-    writeWhole(mine, [&](OFstream& os)
+    writeRestartMark(mine, [&](OFstream& os)
     {
         os.writeEntry("time", state.time);
         os.writeEntry("timeIndex", state.timeIndex);
@@ -288,7 +267,7 @@ void Foam::ekijoka::demCoupling::writeFluidOnlyState(const Time& runTime) const
 {
     // no particles, so nothing to restore: only the mark that the fluid
     // fields before it were written whole (a killed run resumes from it)
-    writeWhole(runTime.timePath()/"uniform", [&](OFstream& os)
+    writeRestartMark(runTime.timePath()/"uniform", [&](OFstream& os)
     {
         os.writeEntry("particles", word("none"));
         os.writeEntry("time", runTime.value());
@@ -300,7 +279,7 @@ void Foam::ekijoka::demCoupling::writeFluidOnlyState(const Time& runTime) const
 void Foam::ekijoka::demCoupling::restoreState()
 {
     const Time& t = mesh_.time();
-    const fileName file = t.path()/t.timeName()/"uniform"/stateName;
+    const fileName file = t.path()/t.timeName()/"uniform"/restartMarkName();
     if (!isFile(file))
     {
         inputErrorLocal

@@ -1,5 +1,6 @@
 #include "demOnlyRun.H"
 #include "deckFile.H"
+#include "restartMark.H"
 #include "IOdictionary.H"
 #include "OFstream.H"
 #include "IFstream.H"
@@ -58,17 +59,7 @@ Foam::ekijoka::demOnlyRun::demOnlyRun
         }
     }
     dem_.reset(new liggghtsDriver(deck, caseDir/"log.liggghts", restart));
-    if (restart.size() && dem_->step() == 0)
-    {
-        inputError
-        (
-            deckName_, "read_restart",
-            "restarting from " + restart + ", but the deck created its "
-            "particles afresh (the DEM step is 0)",
-            "make the deck read_restart ${restartFile} when ${restart} is 1 "
-            "and skip its create_box/create_atoms then (README: Restart)"
-        );
-    }
+    checkDeckReadsRestart(deckName_, restart, dem_->step());
     if (restart.size())
     {
         Info<< "ekijoka: restart from t = " << runTime.timeName() << " ("
@@ -90,7 +81,7 @@ Foam::ekijoka::demOnlyRun::demOnlyRun
         // run would have started its next step with (a pile of grains is
         // chaotic, and that difference grew to 0.2 m/s in 0.05 s)
         dem_->setUp();
-        IFstream is(runTime.timePath()/"uniform"/"ekijokaCoupling");
+        IFstream is(runTime.timePath()/"uniform"/restartMarkName());
         const dictionary state(is);
         for (const char* name : {"f", "torque"})
         {
@@ -144,24 +135,19 @@ void Foam::ekijoka::demOnlyRun::write(const Time& runTime)
     const fileName dir = runTime.timePath()/"uniform";
     mkDir(dir);
     dem_->writeRestart(dir/"liggghts.restart");
-    // the mark last, renamed when complete (scripts/caseFunctions: resumeTime)
-    const fileName partial = dir/"ekijokaCoupling.writing";
+    // the mark last (scripts/caseFunctions: resumeTime)
+    writeRestartMark(dir, [&](OFstream& os)
     {
-        OFstream os(partial);
-        os.precision(17);
-        os  << "FoamFile { version 2.0; format ascii; class dictionary; "
-            << "object ekijokaCoupling; }\n"
-            << "time " << runTime.value() << ";\n"
-            << "particles DEM;\n"
-            << "fluid none;\n";
+        os.writeEntry("time", runTime.value());
+        os.writeEntry("particles", word("DEM"));
+        os.writeEntry("fluid", word("none"));
         // the forces the next step starts with, 3 per tag from 1
         for (const char* name : {"f", "torque"})
         {
             const std::vector<double> values = dem_->gather(name);
             os.writeEntry(word(std::string("dem_") + name), scalarList(values.begin(), values.end()));
         }
-    }
-    mv(partial, dir/"ekijokaCoupling");
+    });
 }
 
 

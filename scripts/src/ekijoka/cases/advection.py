@@ -8,7 +8,6 @@ import os
 import re
 import shutil
 import subprocess
-import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -129,12 +128,10 @@ class AdvectionCase:
         return float(m.group(1))
 
     def _run(self, cmd, env, timeout):
-        t0 = time.perf_counter()
         proc = subprocess.run(cmd, cwd=self.root, env=env, capture_output=True, text=True, timeout=timeout)
         if proc.returncode != 0:
             tail = "\n".join((proc.stdout + proc.stderr).splitlines()[-30:])
             raise EkijokaError(f"{self.root}: {' '.join(cmd)} failed ({proc.returncode}):\n{tail}")
-        self.last_command_seconds = time.perf_counter() - t0
         return proc.stdout + proc.stderr
 
     def result(self) -> np.ndarray:
