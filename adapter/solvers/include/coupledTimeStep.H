@@ -18,6 +18,7 @@ if (ib.active())
 
 {
     ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::fluid);
+    pressureGuess.predict(runTime);
     #include "pimpleLoop.H"
 }
 

@@ -1,7 +1,9 @@
 //- Ekijoka: the DEM coupling (inactive with particles none) and the
 //  immersed boundary (inactive with coupling none), as the scene declares;
 //  shared by interIbDemFoam and pimpleIbDemFoam. The solver gives rhoIb(),
-//  the density the IB weighs the fluid with (its createIbFields.H).
+//  the density the IB weighs the fluid with, and pIb(), its pressure (its
+//  createIbFields.H). With resolved particles each step's first pressure
+//  guess is extrapolated (PIMPLE pressureExtrapolation).
 //  attach refuses an IB option the scene's fluid cannot do (solidMixture
 //  needs waterAir).
 ekijoka::demCoupling coupling(mesh, scene);
@@ -12,6 +14,7 @@ ekijoka::immersedBoundary ib
     mesh, coupling.cloud(), coupling.ibDict(), coupling.dictFile()
 );
 coupling.attach(ib);
+ekijoka::pressureExtrapolation pressureGuess(pIb(), pimple.dict(), ib.active());
 if (ib.active())
 {
     ib.update(rhoIb(), U, coupling.gravity());   // g - a(t) when shaken

@@ -49,6 +49,7 @@ Usage
 #include "CorrectPhi.H"
 #include "fvcSmooth.H"
 #include "demCoupling.H"
+#include "pressureExtrapolation.H"
 #include "inputError.H"
 #include "vofAdvection.H"
 
