@@ -1,5 +1,6 @@
 """A sphere held fixed in a uniform stream: drag coefficient against the standard
-correlations (../shared/reference/FORMULAS.md section 1)."""
+correlations (Schiller & Naumann 1933; Clift, Grace & Weber 1978, Bubbles, Drops and
+Particles)."""
 import time
 from dataclasses import dataclass
 from pathlib import Path
