@@ -110,3 +110,54 @@ def test_present_reference_curves_are_read(tmp_path, capsys):
     assert main(["surge-front", str(case)]) == 0
     out, err = capsys.readouterr()
     assert "measured points" in out and note_lines(err) == []
+
+
+class _KeepOpen:
+    """pyplot whose figures stay open after the command's close, for the test to read."""
+    def __init__(self):
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        self.plt, self.figs = plt, []
+
+    def subplots(self, *args, **kw):
+        fig, ax = self.plt.subplots(*args, **kw)
+        self.figs.append(fig)
+        return fig, ax
+
+    def close(self, fig):
+        pass
+
+    def texts(self):
+        out = [t.get_text() for f in self.figs for a in f.axes for t in a.texts]
+        for f in self.figs:
+            self.plt.close(f)
+        return out
+
+
+NAN = float("nan")
+
+
+def test_bench_outputs_without_the_curve(absent, tmp_path):
+    """bench-dambreak's and bench-settling's tables print n/a where the reference is
+    missing (not nan), their empty error-against-cost panels say why in text, and the
+    progress lines print plain numbers (no np.float64(...))."""
+    from ekijoka.commands._format import plain
+    from ekijoka.commands.bench_dambreak import table, write_pareto
+    from ekijoka.commands.bench_settling import write_accuracy_cost
+    row = dict(method="MULES", mesh="60x12", cells_per_a=4, front_rms=NAN, front_bias=NAN, front_max_rel=NAN,
+               shifted_rms=NAN, shift_T=NAN, shifted_max_rel=NAN, points=0, volume_drift=1.6e-7,
+               alpha_min=-1.3e-17, alpha_max=1.00000003, max_courant=0.25, steps=508, end_time=0.5,
+               wall_s=2.6, cpu_s=1.6, p_iterations=32501)
+    t = table([row])
+    assert "nan" not in t and "| n/a | n/a | n/a |" in t and "| 1.6e-07 |" in t
+    plt = _KeepOpen()
+    write_pareto(tmp_path, [row], None, plt)
+    assert "nan" not in (tmp_path / "pareto.md").read_text()
+    assert any(t.startswith("no reference curve") for t in plt.texts())
+    plt = _KeepOpen()
+    write_accuracy_cost(tmp_path / "accuracy_cost.png", [dict(test="tenCate E2", resolution="d/h=4", error=NAN,
+                                                              wall_s=70.0)], 1, plt)
+    assert any(t.startswith("no reference curve") for t in plt.texts())
+    assert plain(dict(Cd_CGW=np.float64(4.25812), steps=np.int64(508), error=np.nan, test="tenCate E2")) \
+        == "Cd_CGW=4.258, steps=508, error=n/a, test=tenCate E2"

@@ -17,7 +17,8 @@ import numpy as np
 
 from ..bench.dambreak import METHODS, DamBreakRun, reference
 from .._errors import EkijokaError
-from .bench_settling import foam_env
+from ._format import num, plain
+from .bench_settling import NO_REFERENCE, foam_env
 
 DEFAULT_METHODS = ["MULES", "isoAdvector", "CUL", "CULtangent", "seed"]
 
@@ -100,14 +101,21 @@ def pareto(rows, key="front_rms"):
                                        and (o[key], o["wall_s"]) != (r[key], r["wall_s"]) for o in rows)]
 
 
+def pct(x):
+    """' %' after a number, nothing after n/a."""
+    return " %" if np.isfinite(x) else ""
+
+
 def table(rows):
     lines = ["| method | mesh | cells/a | front error rms [a] | front bias [a] | largest relative error | "
              "rms after delay [a] | delay T0 | largest relative error after delay | "
              "volume drift | alpha min | alpha max − 1 | max Courant | steps | p_rgh iterations | wall time [s] | "
              "CPU time [s] |", "|---" * 17 + "|"]
-    lines += [f"| {r['method']} | {r['mesh']} | {r['cells_per_a']} | {r['front_rms']:.3f} | "
-              f"{r['front_bias']:+.3f} | {100 * r['front_max_rel']:.1f} % | {r['shifted_rms']:.3f} | "
-              f"{r['shift_T']:+.2f} | {100 * r['shifted_max_rel']:.1f} % | "
+    # the front's measures are nan without the reference curve: n/a
+    lines += [f"| {r['method']} | {r['mesh']} | {r['cells_per_a']} | {num(r['front_rms'], '.3f')} | "
+              f"{num(r['front_bias'], '+.3f')} | {num(100 * r['front_max_rel'], '.1f')}{pct(r['front_max_rel'])} | "
+              f"{num(r['shifted_rms'], '.3f')} | "
+              f"{num(r['shift_T'], '+.2f')} | {num(100 * r['shifted_max_rel'], '.1f')}{pct(r['shifted_max_rel'])} | "
               f"{r['volume_drift']:.1e} | {r['alpha_min']:.1e} | "
               f"{r['alpha_max'] - 1:+.1e} | {r['max_courant']:.2f} | {r['steps']} | {r['p_iterations']} | "
               f"{r['wall_s']:.1f} | {r['cpu_s']:.1f} |" for r in rows]
@@ -146,7 +154,7 @@ def run(args):
                                "fix: see the log")
         runs.append((method + label, r))
         rows.append(summarise(r, label))
-        print(rows[-1], flush=True)
+        print(plain(rows[-1]), flush=True)
 
     if not rows:
         raise EkijokaError(f"{out}/cases: no run of {' '.join(args.methods)} with the labels asked; "
@@ -225,16 +233,22 @@ def write_pareto(out, rows, vof_table, plt):
     for ax, (title, sel) in zip(axes[0], panels.items()):
         front = pareto(sel, "error")
         for i, m in enumerate(dict.fromkeys(r["method"] for r in sel)):
-            pts = [r for r in sel if r["method"] == m]
+            pts = [r for r in sel if r["method"] == m and np.isfinite(r["error"])]
+            if not pts:
+                continue
             ax.loglog([r["wall_s"] for r in pts], [r["error"] for r in pts], "o-", color=f"C{i}", label=m)
             for r in pts:
                 ax.annotate(r["mesh"], (r["wall_s"], r["error"]), fontsize=6)
         front.sort(key=lambda r: r["wall_s"])
         ax.plot([r["wall_s"] for r in front], [r["error"] for r in front], "k--", lw=1, label="Pareto front")
         ax.set(xlabel="wall time [s] (1 rank)", ylabel="error", title=title)
-        ax.legend(fontsize=7)
+        if front:
+            ax.legend(fontsize=7)
+        else:   # every error nan: the dam break without the reference curve
+            ax.text(0.5, 0.5, NO_REFERENCE, transform=ax.transAxes, ha="center", va="center", fontsize=9)
+            ax.set(xticks=[], yticks=[])   # no data: no scale
         for r in sorted(sel, key=lambda r: r["wall_s"]):
-            lines.append(f"| {title.split(':')[0]} | {r['method']} | {r['mesh']} | {r['error']:.3g} | "
+            lines.append(f"| {title.split(':')[0]} | {r['method']} | {r['mesh']} | {num(r['error'], '.3g')} | "
                          f"{r['wall_s']:.1f} | {'yes' if r in front else ''} |")
     fig.tight_layout()
     fig.savefig(out / "pareto.png", dpi=120)

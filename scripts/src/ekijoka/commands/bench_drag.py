@@ -1,10 +1,11 @@
 """ekijoka bench-drag OUTDIR: a fixed sphere in a uniform stream at several Reynolds
 numbers and resolutions; drag coefficient against Schiller-Naumann and Clift-Grace-Weber
-(FORMULAS.md section 1). Writes OUTDIR/drag.md, drag.csv and drag.png."""
+(Clift, Grace & Weber 1978). Writes OUTDIR/drag.md, drag.csv and drag.png."""
 import csv
 from pathlib import Path
 
 from ..bench.drag import clift_grace_weber, run_drag, schiller_naumann
+from ._format import plain
 from .bench_settling import foam_env
 
 
@@ -31,7 +32,7 @@ def run(args):
             r = run_drag(out / f"drag_Re{re:g}_res{res:g}", re, res, env, nprocs=args.np)
             rows.append(dict(Re=re, resolution=res, Cd=r.cd, Cd_SN=schiller_naumann(re),
                              Cd_CGW=clift_grace_weber(re), error_SN=r.error_sn, wall_s=r.wall))
-            print(rows[-1])
+            print(plain(rows[-1]), flush=True)
     with (out / "drag.csv").open("w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()

@@ -17,6 +17,7 @@ from ..cases.clone import repo_root
 from ..bench.settling import (D_P, FLOAT, floating_case, immersion_history, run_tencate, tencate_arrival,
                               tencate_fluid, tencate_reference)
 from ..cases.box import run_solver
+from ._format import num, plain
 
 
 def add_parser(sub):
@@ -37,6 +38,18 @@ def add_parser(sub):
                         'one run each, compared like --force')
     p.add_argument("-np", type=int, default=2, help="MPI ranks (default 2)")
     p.add_argument("--reuse", action="store_true", help="read settling runs already finished in OUTDIR")
+
+
+NO_REFERENCE = ("no reference curve\n(../shared/reference or $EKIJOKA_REFERENCE):\n"
+                "no error to plot")
+
+
+def gap_note(r):
+    """The time to a gap of 1 d against the experiment's: its error, "not reached" (the
+    run stopped before), or "n/a" without the reference curve."""
+    if np.isnan(r.arrival_time(1.0)):
+        return "not reached"
+    return num(r.gap_time_error(), "+.1%", missing="n/a (no reference curve)")
 
 
 def foam_env():
@@ -74,12 +87,11 @@ def run(args):
         u_exp = tencate_fluid(case)["u_inf"]
         rows.append(dict(test=f"tenCate {case}{tag}", resolution=f"d/h={res:g}",
                          error=r.velocity_error(), error_kind="rms(v - v_exp)/max|v_exp|",
-                         extra=f"max speed {r.terminal_velocity():.4f} m/s, {r.terminal_error():+.1%} "
+                         extra=f"max speed {r.terminal_velocity():.4f} m/s, {num(r.terminal_error(), '+.1%')} "
                                f"vs the experiment's max over the run, {r.terminal_error_published():+.1%} "
-                               f"vs u_inf {u_exp}; time to gap 1 d: "
-                               + ("not reached" if np.isnan(r.gap_time_error()) else f"{r.gap_time_error():+.1%}"),
+                               f"vs u_inf {u_exp}; time to gap 1 d: " + gap_note(r),
                          wall_s=r.wall))
-        print(rows[-1])
+        print(plain(rows[-1]), flush=True)
     for n in args.float_res:
         c = floating_case(out / f"floating_n{n}", n)
         start = time.perf_counter()
@@ -90,14 +102,14 @@ def run(args):
         rows.append(dict(test="floating SG 0.5", resolution=f"d/h={n * FLOAT['d'] / FLOAT['L']:g}",
                          error=abs(late.mean() - 0.5), error_kind="|immersion/d - 1/2| (last 0.4 s)",
                          extra=f"bobbing amplitude {np.ptp(late) / 2:.3f} d", wall_s=wall))
-        print(rows[-1])
+        print(plain(rows[-1]), flush=True)
 
     with (out / "settling.csv").open("w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
     lines = ["| test | resolution | error | measure | notes | wall time [s] |", "|---|---|---|---|---|---|"]
-    lines += [f"| {r['test']} | {r['resolution']} | {r['error']:.3f} | {r['error_kind']} | {r['extra']} | "
+    lines += [f"| {r['test']} | {r['resolution']} | {num(r['error'], '.3f')} | {r['error_kind']} | {r['extra']} | "
               f"{r['wall_s']:.0f} |" for r in rows]
     (out / "settling.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
@@ -147,17 +159,35 @@ def run(args):
         fig.tight_layout()
         fig.savefig(out / "settling_gap.png", dpi=120)
         plt.close(fig)
+    write_accuracy_cost(out / "accuracy_cost.png", rows, args.np, plt)
+    print(f"ekijoka: wrote {out}/settling.md, settling.csv, settling_velocity.png, settling_gap.png, "
+          "accuracy_cost.png")
+
+
+def write_accuracy_cost(path, rows, nprocs, plt):
+    """Error against wall time, one line per test; a test whose error is nan (ten Cate
+    without the reference curve) is left out and named, and with none left the panel says
+    why it is empty."""
     fig, ax = plt.subplots(figsize=(6, 4))
+    missing = []   # tests whose error is nan (ten Cate without the reference curve)
     for test in sorted({r["test"] for r in rows}):
-        sel = [r for r in rows if r["test"] == test]
+        sel = [r for r in rows if r["test"] == test and np.isfinite(r["error"])]
+        if not sel:
+            missing.append(test)
+            continue
         ax.loglog([r["wall_s"] for r in sel], [max(r["error"], 1e-4) for r in sel], "o-", label=test)
         for r in sel:
             ax.annotate(r["resolution"], (r["wall_s"], max(r["error"], 1e-4)), fontsize=7)
     ax.set(xlabel="wall time [s]", ylabel="error",
-           title=f"accuracy against cost ({args.np} MPI rank{'s' if args.np > 1 else ''})")
-    ax.legend(fontsize=8)
+           title=f"accuracy against cost ({nprocs} MPI rank{'s' if nprocs > 1 else ''})")
+    if len(missing) == len({r["test"] for r in rows}):   # nothing to plot: say why in the middle
+        ax.text(0.5, 0.5, NO_REFERENCE, transform=ax.transAxes, ha="center", va="center", fontsize=9)
+        ax.set(xticks=[], yticks=[])   # no data: no scale
+    else:
+        ax.legend(fontsize=8)
+        if missing:
+            ax.text(0.02, 0.02, f"not shown ({', '.join(missing)}): no reference curve",
+                    transform=ax.transAxes, fontsize=7, va="bottom")
     fig.tight_layout()
-    fig.savefig(out / "accuracy_cost.png", dpi=120)
+    fig.savefig(path, dpi=120)
     plt.close(fig)
-    print(f"ekijoka: wrote {out}/settling.md, settling.csv, settling_velocity.png, settling_gap.png, "
-          "accuracy_cost.png")
