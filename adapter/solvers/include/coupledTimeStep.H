@@ -18,7 +18,6 @@ if (ib.active())
 
 {
     ekijoka::stepTimes::scope t(coupling.times(), ekijoka::stepTimes::fluid);
-    pressureGuess.predict(runTime);
     #include "pimpleLoop.H"
 }
 

@@ -1,9 +1,7 @@
 //- Ekijoka: the DEM coupling (inactive with particles none) and the
 //  immersed boundary (inactive with coupling none), as the scene declares;
 //  shared by interIbDemFoam and pimpleIbDemFoam. The solver gives rhoIb(),
-//  the density the IB weighs the fluid with, and pIb(), its pressure (its
-//  createIbFields.H). With resolved particles each step's first pressure
-//  guess is extrapolated (PIMPLE pressureExtrapolation).
+//  the density the IB weighs the fluid with (its createIbFields.H).
 //  attach refuses an IB option the scene's fluid cannot do (solidMixture
 //  needs waterAir).
 ekijoka::demCoupling coupling(mesh, scene);
@@ -14,7 +12,6 @@ ekijoka::immersedBoundary ib
     mesh, coupling.cloud(), coupling.ibDict(), coupling.dictFile()
 );
 coupling.attach(ib);
-ekijoka::pressureExtrapolation pressureGuess(pIb(), pimple.dict(), ib.active());
 if (ib.active())
 {
     ib.update(rhoIb(), U, coupling.gravity());   // g - a(t) when shaken

@@ -49,7 +49,6 @@ Usage
 #include "CorrectPhi.H"
 #include "fvcSmooth.H"
 #include "demCoupling.H"
-#include "pressureExtrapolation.H"
 #include "inputError.H"
 #include "vofAdvection.H"
 

@@ -1,8 +1,6 @@
 //- Ekijoka: what the immersed boundary needs of a kinematic single-phase
 //  flow, only with coupling immersedBoundary: the fluid density rho (from
 //  transportProperties, uniform) as a field. Nothing is allocated otherwise.
-//  pIb(): the kinematic pressure p, which the linear solver solves for (its
-//  first guess: pressureExtrapolation).
 autoPtr<volScalarField> rhoIbPtr;
 if (scene.immersedBoundary())
 {
@@ -30,4 +28,3 @@ if (scene.immersedBoundary())
     );
 }
 auto rhoIb = [&]() -> const volScalarField& { return rhoIbPtr(); };
-auto pIb = [&]() -> volScalarField& { return p; };

@@ -38,7 +38,6 @@ Usage
 #include "CorrectPhi.H"
 #include "fvOptions.H"
 #include "demCoupling.H"
-#include "pressureExtrapolation.H"
 #include "dictionaryChecks.H"
 
 int main(int argc, char *argv[])
