@@ -1,4 +1,5 @@
 #include "immersedBoundary.H"
+#include <algorithm>
 #include "dictionaryChecks.H"
 #include "Map.H"
 
@@ -19,6 +20,43 @@ bool Foam::ekijoka::immersedBoundary::checked
     );
     return true;
 }
+
+
+namespace
+{
+
+//- Whether two of this rank's particles are closer than a cell: a bed, or
+//  particles in contact (sorted along x, so a sweep: N log N)
+bool closePair(const Foam::ekijoka::particleCloud& cloud, const Foam::scalar h)
+{
+    const Foam::label n = cloud.size();
+    if (n < 2) return false;
+    Foam::labelList order(Foam::identity(n));
+    std::sort
+    (
+        order.begin(), order.end(),
+        [&](Foam::label a, Foam::label b)
+        { return cloud.position[a].x() < cloud.position[b].x(); }
+    );
+    const Foam::scalar rMax = Foam::max(cloud.radius);
+    for (Foam::label i = 0; i < n; ++i)
+    {
+        const Foam::label a = order[i];
+        for (Foam::label j = i + 1; j < n; ++j)
+        {
+            const Foam::label b = order[j];
+            const Foam::scalar reach = cloud.radius[a] + rMax + h;
+            if (cloud.position[b].x() - cloud.position[a].x() > reach) break;
+            const Foam::scalar gap =
+                Foam::mag(cloud.position[b] - cloud.position[a])
+              - cloud.radius[a] - cloud.radius[b];
+            if (gap < h) return true;
+        }
+    }
+    return false;
+}
+
+} // End anonymous namespace
 
 
 Foam::ekijoka::immersedBoundary::immersedBoundary
@@ -71,7 +109,7 @@ Foam::ekijoka::immersedBoundary::immersedBoundary
         << (radiusRatio != 1 ? ", fluid radius " + Foam::name(radiusRatio) + " R" : "")
         << (solid_.mixture() ? ", phiS in rho and mu (solidMixture)" : "")
         << endl;
-    if (twoD && radiusRatio == 1 && cloud_.size())
+    if (twoD && radiusRatio == 1 && returnReduce(closePair(cloud_, h), orOp<bool>()))
     {
         // touching disks of radius cR leave a gap of 2(1 - c)R: a cell of
         // water between them takes c <= 1 - h/d
