@@ -83,7 +83,7 @@ Foam::fileName Foam::ekijoka::demCoupling::findRestart() const
     {
         return fileName::null;
     }
-    const fileName file = restartDir(t.timeName())/"liggghts.restart";
+    const fileName file = restartDir(t.timeName())/demRestartName();
     bool found = Pstream::master() && isFile(file);
     Pstream::scatter(found);
     if (!found && fluidAloneAt(t.timeName()))
@@ -101,8 +101,9 @@ Foam::fileName Foam::ekijoka::demCoupling::findRestart() const
         (
             "system/controlDict", "startFrom",
             "the start time " + t.timeName() + " has no LIGGGHTS restart ("
-          + t.timeName() + "/uniform/liggghts.restart): the particles would start "
-            "afresh under a fluid at t = " + t.timeName(),
+          + t.timeName() + "/uniform/" + demRestartName() + "): the "
+            "particles would start afresh under a fluid at t = "
+          + t.timeName(),
             "start from a time written by interIbDemFoam (startFrom latestTime) "
             "or from 0"
         );
@@ -229,7 +230,7 @@ void Foam::ekijoka::demCoupling::writeState
         dem_->command("reset_timestep " + std::to_string(state.demStep));
         rewindFixState(state);
     }
-    dem_->writeRestart(dir/"liggghts.restart");
+    dem_->writeRestart(dir/demRestartName());
 
     // every rank its own share (processorN/<time>/uniform), last
     const fileName mine = mesh_.time().path()/timeName/"uniform";

@@ -46,14 +46,15 @@ Foam::ekijoka::demOnlyRun::demOnlyRun
     fileName restart;
     if (runTime.startTime().value() > 0)
     {
-        restart = runTime.timePath()/"uniform"/"liggghts.restart";
+        restart = runTime.timePath()/"uniform"/demRestartName();
         if (!isFile(restart))
         {
             inputError
             (
                 "system/controlDict", "startFrom",
                 "the start time " + runTime.timeName() + " has no LIGGGHTS "
-                "restart (" + runTime.timeName() + "/uniform/liggghts.restart)",
+                "restart (" + runTime.timeName() + "/uniform/"
+              + demRestartName() + ")",
                 "start from a time demFoam wrote (startFrom latestTime) or from 0"
             );
         }
@@ -134,7 +135,7 @@ void Foam::ekijoka::demOnlyRun::write(const Time& runTime)
     stepTimes::scope t(times_, stepTimes::output);
     const fileName dir = runTime.timePath()/"uniform";
     mkDir(dir);
-    dem_->writeRestart(dir/"liggghts.restart");
+    dem_->writeRestart(dir/demRestartName());
     // the mark last (scripts/caseFunctions: resumeTime)
     writeRestartMark(dir, [&](OFstream& os)
     {

@@ -30,6 +30,13 @@ inline const word& restartMarkName()
     return name;
 }
 
+//- LIGGGHTS's restart file's name in <time>/uniform, beside the mark
+inline const word& demRestartName()
+{
+    static const word name("liggghts.restart");
+    return name;
+}
+
 //- Write the mark into dir, entries(os) its body: at full precision
 //  whatever the case's writePrecision (a restart continues the run it
 //  stopped), under a temporary name renamed when complete
