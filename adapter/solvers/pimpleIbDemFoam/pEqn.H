@@ -48,7 +48,7 @@ constrainPressure(p, U, phiHbyA, rAtU(), MRF);
 
 // The last corrector of the step, asked inside the loop below: after it
 // finalInnerIter() is false (correctNonOrthogonal resets its counter), and
-// the IB would never set the forcing cells to their targets
+// the IB would never take the step's slip
 bool finalCorrector = false;
 
 // Non-orthogonal pressure corrector loop

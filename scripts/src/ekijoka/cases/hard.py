@@ -226,10 +226,12 @@ def shear_flow(root, rate=2.0, end_time=1.0, h=H_CELL) -> HardCase:
     return hc
 
 
-def settling_bed(root, n=300, end_time=0.5, seed=1, fluid_radius_ratio=0.7) -> HardCase:
+def settling_bed(root, n=300, end_time=0.6, seed=1, fluid_radius_ratio=0.7) -> HardCase:
     """n sand grains (SG 2.65, d = 2 mm +- 10 %, d/h = 4 at the mean) released from a
     loose jiggled lattice (no two closer than 1.11 d, the largest diameter 1.1 d) in a
-    water-filled tank 20 d wide: they settle into a bed about 15 d deep and come to rest.
+    water-filled tank 20 d wide: they settle into a bed about 15 d deep and come to rest
+    (the last of them, a grain on top rolling into its pocket, at 0.52 s in the run of
+    2026-12-24: 0.6 s leaves a margin).
     Contacts: kn 1e3 N/m (a 0.2 m/s impact overlaps by 1 % of d, the bed's weight by
     0.05 %), damping ratio about 0.3 (they last 0.3 ms).
 

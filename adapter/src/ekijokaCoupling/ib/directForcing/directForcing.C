@@ -140,13 +140,22 @@ void Foam::ekijoka::directForcing::correct
         const vector du = Utarget_[c] - U[c];
         slip = max(slip, mag(du));
         f_[c] += du/rAU[c];
-        if (final) U[c] = Utarget_[c];
+        // after every corrector, not only the last: the next corrector's
+        // H(U) then takes the forced cells' velocity from their targets.
+        // With U left slipping there until the last, the step's momentum
+        // was solved with the neighbours' H of the slipping U while the
+        // particles got f: the 2D seepage bed's grains took 1.3 % more drag
+        // than the pressure drop gave the liquid (0.1 % now), its plateau
+        // moving with the number of correctors (-4.2 % with 2, -0.1 % with
+        // 3; 5 diverged); docs/validation.md, upward seepage
+        U[c] = Utarget_[c];
     }
+    // the neighbours' copies on processor patches, for the next corrector
+    U.correctBoundaryConditions();
     if (final)
     {
         // what the last projection left of the no-slip condition, before
         // the forcing cells are set to their targets
         lastSlip_ = returnReduce(slip, maxOp<scalar>());
-        U.correctBoundaryConditions();
     }
 }

@@ -16,8 +16,9 @@ Description
         (a probe outside the mesh counts as u_s).
     f enters HbyA in the pressure equation (addForcing), so the projected
     velocity sees it; after each pressure corrector it is corrected by
-    (u_t - u)/rAU (multi-direct forcing, correct), and on the last
-    corrector U is set to the target in the forcing cells. f is read back
+    (u_t - u)/rAU (multi-direct forcing, correct) and U is set to the
+    target in the forcing cells, so that the next corrector's H(U) sees
+    the forced velocity there. f is read back
     on a restart: the forcing of the last step starts the first pressure
     corrector of the next one.
 
