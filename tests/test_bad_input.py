@@ -285,3 +285,8 @@ def test_local_exchange_on_a_periodic_mesh_in_parallel(tmp_path, foam_env):
     props = GOOD_PROPS + "exchange local;\n"
     expect_error(case(tmp_path, cyclic="x", deck=deck, dem_properties=props, decomposition=(2, 1, 1)),
                  foam_env, "constant/demProperties", "exchange", "allToAll", nprocs=2)
+
+
+def test_unknown_pressure_guess(tmp_path, foam_env):
+    c = case(tmp_path, pimple_controls="pressureGuess linear;")
+    expect_error(c, foam_env, "system/fvSolution", "PIMPLE.pressureGuess", "linear", "extrapolate")

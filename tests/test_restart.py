@@ -88,7 +88,8 @@ def tank(root, end, xs=CLEAR):
     props = 'deck "DEM/in.liggghts";\nimmersedBoundary { virtualMass 1.5; referenceDensity 1000; }\n'
     return BoxCase(root, hi=(W, H, T), cells=(*N, 1), g=(0.0, -9.81, 0.0), empty_z=True, sigma=0.0,
                    deck=restart_deck(xs), dem_properties=props, end_time=end, write_interval=0.02,
-                   delta_t=1e-3, decomposition=(2, 1, 1)).write()
+                   delta_t=1e-3, decomposition=(2, 1, 1),
+                   pimple_controls="pressureGuess extrapolate;").write()   # as the scenes
 
 
 def continue_to(case, end, env, nprocs):

@@ -51,6 +51,8 @@
     // Update the pressure BCs to ensure flux consistency
     constrainPressure(p_rgh, U, phiHbyA, rAUf, MRF);
 
+    #include "pressureGuess.H"
+
     while (pimple.correctNonOrthogonal())
     {
         fvScalarMatrix p_rghEqn
