@@ -11,7 +11,8 @@ Description
     correctPhi.H, alphaCourantNo.H, setDeltaT.H, ...) are found through the
     include path. This folder shadows four of them, each starting with a
     line that says what differs: pEqn.H (the direct forcing of the immersed
-    boundary, the densities of densitySmoothing.H), UEqn.H (densitySmoothing,
+    boundary, the densities of densitySmoothing.H, the first pressure guess
+    of pressureGuess.H), UEqn.H (densitySmoothing,
     explicit momentum advection, a vofAdvection method's continuity term,
     the solid's viscosity), alphaEqnSubCycle.H (VoF/: a vofAdvection method
     instead of MULES) and alphaControls.H (finiteVolume's
