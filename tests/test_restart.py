@@ -84,12 +84,12 @@ label settings
 """ + walls + DECK_FOOTER
 
 
-def tank(root, end, xs=CLEAR):
+def tank(root, end, xs=CLEAR, guess="extrapolate"):
     props = 'deck "DEM/in.liggghts";\nimmersedBoundary { virtualMass 1.5; referenceDensity 1000; }\n'
     return BoxCase(root, hi=(W, H, T), cells=(*N, 1), g=(0.0, -9.81, 0.0), empty_z=True, sigma=0.0,
                    deck=restart_deck(xs), dem_properties=props, end_time=end, write_interval=0.02,
                    delta_t=1e-3, decomposition=(2, 1, 1),
-                   pimple_controls="pressureGuess extrapolate;").write()   # as the scenes
+                   pimple_controls=f"pressureGuess {guess};").write()   # extrapolate: p_rgh_0 carries it
 
 
 def continue_to(case, end, env, nprocs):
@@ -112,15 +112,20 @@ def relative(a, b):
     return float(np.max(np.abs(a - b)) / np.max(np.abs(b)))
 
 
-@pytest.mark.parametrize("nprocs, xs, tol", [(1, CLEAR, 1e-10), (2, CLEAR, 1e-10), (2, CUT, 1e-10)],
-                         ids=["1rank", "2ranks", "2ranks-cut"])
-def test_stopped_and_restarted_run_continues_like_the_unstopped_one(tmp_path, foam_env, nprocs, xs, tol):
+@pytest.mark.parametrize("nprocs, xs, tol, guess", [(1, CLEAR, 1e-10, "extrapolate"),
+                                                    (2, CLEAR, 1e-10, "extrapolate"),
+                                                    (2, CUT, 1e-10, "extrapolate"),
+                                                    (1, CLEAR, 1e-10, "previous")],
+                         ids=["1rank", "2ranks", "2ranks-cut", "1rank-previous-guess"])
+def test_stopped_and_restarted_run_continues_like_the_unstopped_one(tmp_path, foam_env, nprocs, xs,
+                                                                     tol, guess):
     """Positions 20 steps after the restart to 1e-10 relative on 1 and 2 ranks, also with a
     particle across the processor boundary (measured 4e-14 and 7e-14; that one was 5e-7
-    before the coupling state was written at 17 digits and the cell search changed)."""
-    full = tank(tmp_path / "full", END, xs)
+    before the coupling state was written at 17 digits and the cell search changed), with
+    the extrapolated first pressure guess (p_rgh_0 carries it) and without."""
+    full = tank(tmp_path / "full", END, xs, guess)
     run_solver(full.root, foam_env, nprocs=nprocs)
-    part = tank(tmp_path / "part", STOP, xs)
+    part = tank(tmp_path / "part", STOP, xs, guess)
     run_solver(part.root, foam_env, nprocs=nprocs)
     proc = continue_to(part, END, foam_env, nprocs)
     assert "ekijoka: restart from t = 0.04" in proc.stdout

@@ -11,8 +11,11 @@
 //  the exact one (test_pressure_guess: half the iterations, the particles'
 //  velocities 24 times closer to those of an exactly solved pressure).
 //  Where the pressure changes erratically from step to step (a start-up,
-//  collisions) the extrapolation can cost iterations instead; the answer is
-//  still the tolerances'. p_rgh keeps two old time levels for it, and
+//  collisions) it can cost iterations instead. Not for packed beds: there an
+//  excess pore pressure drains only over many steps, the leftovers of the
+//  extrapolated start grow instead of decaying, and a bed at rest drifts
+//  (docs/user-guide.md, "The first pressure guess"; off in the bed scenes).
+//  p_rgh keeps two old time levels for it, and
 //  p_rgh_0 is written with every time, so that a restart continues with the
 //  same guess. Included in pEqn.H just before the pressure equation.
 
