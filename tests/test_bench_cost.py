@@ -11,7 +11,8 @@ from foamlib import FoamFile
 
 from ekijoka.cases import repo_root
 from ekijoka.readers import last_frame
-from ekijoka.bench.cost import PB_FRACTION, SolverRun, block_layout, cost_case, measure, parse_log, stock_case
+from ekijoka.bench.cost import (PB_FRACTION, SolverRun, block_layout, combine_repeats, cost_case, markdown_table, measure,
+                                 parse_log, stock_case)
 
 REPO_DECK = "liggghts-inputs/particleBlock/in.liggghts"
 
@@ -213,6 +214,27 @@ def test_row_of_the_table(tmp_path):
     assert (row["peak_mb"], row["peak_source"], row["stock_peak_mb"]) == (300.0, "ru_maxrss", 100.0)
 
 
+def test_repeats_give_medians(tmp_path):
+    """combine_repeats(): three pairs, one hit by a burst of other jobs (its coupled run
+    slow): the row's times are the medians, the ratio the median of the pairs' ratios
+    (not the ratio of the medians), with its range; the case's counts are kept."""
+    case = cost_case(tmp_path / "n35", 35, steps=2, warmup=1)
+    stock = SolverRun("interFoam", STOCK_LOG, [1.0, 1.2, 1.4], 2.0, 100.0, 0)
+    pairs = []
+    for last in (11.6, 12.6, 11.8):     # coupled 0.8, 1.3 and 0.9 s per step
+        coupled = SolverRun("interIbDemFoam", COUPLED_LOG, [10.0, 10.6, last], 12.0, 300.0, 0)
+        pairs.append(measure(case, coupled, stock, warmup=1))
+    pairs[2]["stock_s"] = 0.25          # a pair whose stock run was slower too
+    pairs[2]["ratio"] = pairs[2]["coupled_s"] / 0.25
+    row = combine_repeats(pairs)
+    assert row["repeats"] == 3 and row["n"] == 35 and row["steps_measured"] == 2
+    assert row["coupled_s"] == pytest.approx(0.9) and row["stock_s"] == pytest.approx(0.2)
+    assert row["ratio"] == pytest.approx(4.0)           # of 4, 6.5 and 3.6
+    assert (row["ratio_min"], row["ratio_max"]) == (pytest.approx(3.6), pytest.approx(6.5))
+    assert row["ratio_cpu"] == pytest.approx(0.65 / 0.3) and row["ratio_cpu_max"] == row["ratio_cpu_min"]
+    assert "(3.60-6.50)" in markdown_table([row])
+
+
 def test_bad_input_is_one_line(tmp_path, capsys):
     """Refused before any case is built."""
     from ekijoka.cli import main
@@ -220,4 +242,6 @@ def test_bad_input_is_one_line(tmp_path, capsys):
     assert main(["bench-cost", str(tmp_path / "out"), "--warmup", "0"]) == 1
     assert "--warmup 0: at least 1" in capsys.readouterr().err
     assert main(["bench-cost", str(tmp_path / "out"), "--n", "1"]) == 1
+    assert main(["bench-cost", str(tmp_path / "out"), "--repeat", "0"]) == 1
+    assert "--repeat 0: at least 1" in capsys.readouterr().err
     assert not (tmp_path / "out").exists()

@@ -192,6 +192,30 @@ def test_blow_up_stops_the_run_and_virtual_mass_prevents_it(tmp_path, foam_env):
     assert float(warn.group(3)) == pytest.approx(1.7)
 
 
+def test_fluid_faster_than_the_bound_stops_the_run(tmp_path, foam_env):
+    """The fluid guard: a 2D water column collapses beside a disk held still (setforce
+    0). The air over the column's corner moves at 1.04 m/s after the first step and
+    faster as the column falls (1.13 m/s at step 8, measured): with guards.maxVelocity
+    1.1 m/s the run stops after a few steps, naming |U|, the bound, the key and the cell;
+    the last good step is written, its U finite and under the bound."""
+    w, t, n, bound = 0.06, 0.025, 18, 1.1
+    deck = deck_header((0, 0, 0), (w, w, t), gravity=(0, -1, 0), periodic="f f p") \
+        + f"create_atoms 1 single 0.045 0.03 {t / 2} units box\nset atom 1 diameter 0.02 density 2500\n" \
+        + "fix hold all setforce 0 0 0\n" + DECK_FOOTER
+    c = BoxCase(tmp_path / "fast", hi=(w, w, t), cells=(n, n, 1), g=(0.0, -9.81, 0.0), empty_z=True, sigma=0.0,
+                deck=deck, dem_properties=f'deck "DEM/in.liggghts";\nguards {{ maxVelocity {bound}; }}\n',
+                water_box=((0, 0, 0), (0.02, 0.04, t)), end_time=0.04, write_interval=1, delta_t=1e-3).write()
+    line = single_error(run_solver(c.root, foam_env, check=False))
+    m = re.search(r"run stopped at step (\d+) \(t = \S+ s\): \|U\| = (\S+) m/s, above the bound (\S+) m/s "
+                  r"\(guards.maxVelocity\), in cell \d+ at \(", line)
+    assert m, line
+    step, speed = int(m.group(1)), float(m.group(2))
+    assert float(m.group(3)) == pytest.approx(bound) and speed > bound and 2 <= step <= 10
+    good = re.search(r"written to (\S+)/;", line).group(1)
+    u = read_internal_field(c.root / good / "U")
+    assert np.all(np.isfinite(u)) and 0 < np.linalg.norm(u, axis=1).max() <= bound
+
+
 @pytest.mark.parametrize("dt, noted", [(1e-3, False), (2e-3, True)])
 def test_viscous_number_of_the_forcing_is_noted(tmp_path, foam_env, dt, noted):
     """ten Cate E1 (nu 3.8e-4 m^2/s) at d/h = 6: nu dt/h^2 = 0.06 passes, 0.12 is noted

@@ -16,6 +16,24 @@ bool isFiniteValue(const Foam::vector& v)
     return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
 }
 
+//- Whether every value of the field is finite (no branch per value)
+bool allFinite(const Foam::scalarField& f)
+{
+    bool finite = true;
+    for (const Foam::scalar s : f) finite &= std::isfinite(s);
+    return finite;
+}
+
+bool allFinite(const Foam::vectorField& f)
+{
+    bool finite = true;
+    for (const Foam::vector& v : f)
+    {
+        finite &= std::isfinite(v.x()) & std::isfinite(v.y()) & std::isfinite(v.z());
+    }
+    return finite;
+}
+
 //- The first non-empty string over the ranks, on every rank
 Foam::string firstOverRanks(const Foam::string& local)
 {
@@ -185,6 +203,40 @@ Foam::string Foam::ekijoka::runGuards::describeCell(const point& p) const
 
 
 Foam::string Foam::ekijoka::runGuards::checkFluid() const
+{
+    // Every step but the last is sound: one branch-free pass over each
+    // field says so, and the cell is looked for only when a rank found a
+    // fault. The fields checked are the written ones, the run's state (the
+    // others, rho, mu, gh, the old times..., are made from them: a fault in
+    // one is in the state by the next step); U's pass checks the speed
+    // bound and finiteness at once (a NaN or an infinity fails the bound).
+    bool sound = true;
+    for (const word& name : mesh_.sortedNames<volScalarField>())
+    {
+        const volScalarField& f = mesh_.lookupObject<volScalarField>(name);
+        if (f.writeOpt() != IOobject::AUTO_WRITE) continue;
+        sound = sound && allFinite(f);
+    }
+    for (const word& name : mesh_.sortedNames<volVectorField>())
+    {
+        const volVectorField& f = mesh_.lookupObject<volVectorField>(name);
+        if (name == "U" || f.writeOpt() != IOobject::AUTO_WRITE) continue;
+        sound = sound && allFinite(f);
+    }
+    if (mesh_.foundObject<volVectorField>("U"))
+    {
+        const vectorField& U = mesh_.lookupObject<volVectorField>("U");
+        const scalar bound2 = sqr(maxVelocity_);
+        bool slow = true;
+        for (const vector& u : U) slow &= (magSqr(u) <= bound2);
+        sound = sound && slow;
+    }
+    if (returnReduce(sound, andOp<bool>())) return string();
+    return describeFault();
+}
+
+
+Foam::string Foam::ekijoka::runGuards::describeFault() const
 {
     const globalIndex cells(mesh_.nCells());
     auto where = [&](const label c)

@@ -57,6 +57,12 @@ class runGuards
         PtrList<volVectorField> vectors_;
         PtrList<surfaceScalarField> fluxes_;
 
+
+    // Private member functions
+
+        //- What checkFluid found and where (collective)
+        string describeFault() const;
+
 public:
 
     //- particleSpeed: the largest particle speed at the start; restored:

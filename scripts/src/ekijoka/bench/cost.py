@@ -499,25 +499,32 @@ def mesh_case(case: Path, env):
     run(["setFields"], case, env, timeout=None)
 
 
-def run_case(case: Path, solver, env, nprocs=1, setup=""):
+def _run_suffix(repeat):
+    return "" if repeat == 0 else f".{repeat}"
+
+
+def run_case(case: Path, solver, env, nprocs=1, setup="", repeat=0):
     """decomposePar if parallel, then one solver in a meshed case; the run is saved in
-    case/bench_run.json (for --reuse, with its setup)."""
+    case/bench_run.json (for --reuse, with its setup; repeat k > 0: bench_run.k.json and
+    log.<solver>.k)."""
     case = Path(case)
     cmd = [solver]
     if nprocs > 1:
         run(["decomposePar", "-force"], case, env, timeout=None)
         cmd = mpirun(nprocs) + [solver, "-parallel"]
-    r = run_timed(cmd, case, env, case / f"log.{Path(solver).name}", Path(solver).name)
+    suffix = _run_suffix(repeat)
+    r = run_timed(cmd, case, env, case / f"log.{Path(solver).name}{suffix}", Path(solver).name)
     if r.returncode != 0:
         tail = "\n".join(r.log.splitlines()[-30:])
         raise EkijokaError(f"{' '.join(cmd)} failed in {case} ({r.returncode}); the end of its log:\n{tail}")
-    (case / "bench_run.json").write_text(json.dumps(dict(setup=setup, run=asdict(r))))
+    (case / f"bench_run{suffix}.json").write_text(json.dumps(dict(setup=setup, run=asdict(r))))
     return r
 
 
-def saved_run(case: Path, setup):
-    """The finished run of this setup in case (bench_run.json), or None."""
-    stamp = Path(case) / "bench_run.json"
+def saved_run(case: Path, setup, repeat=0):
+    """The finished run of this setup in case (bench_run.json, or bench_run.k.json of
+    repeat k), or None."""
+    stamp = Path(case) / f"bench_run{_run_suffix(repeat)}.json"
     if not stamp.is_file():
         return None
     saved = json.loads(stamp.read_text())
@@ -569,6 +576,24 @@ def measure(case: CostCase, coupled: SolverRun, stock: SolverRun, warmup=WARMUP,
     return row
 
 
+def combine_repeats(rows):
+    """One row from the rows of R repeats of a case (each a coupled run and the stock
+    run right after it): every timing is the median over the repeats, ratio and
+    ratio_cpu the medians of the R pairs' own ratios (a pair shares the machine's state
+    of its minute; the median drops a pair that a burst of other jobs hit), with their
+    smallest and largest (ratio_min, ratio_max, ratio_cpu_min, ratio_cpu_max) and
+    repeats = R. The case's description, counts and traffic are those of the first."""
+    out = dict(rows[0])
+    for key, first in rows[0].items():
+        if isinstance(first, float) and all(isinstance(r.get(key), float) for r in rows):
+            out[key] = float(np.median([r[key] for r in rows]))
+    for key in ("ratio", "ratio_cpu"):
+        values = [r[key] for r in rows]
+        out[f"{key}_min"], out[f"{key}_max"] = float(min(values)), float(max(values))
+    out["repeats"] = len(rows)
+    return out
+
+
 def _deck_timestep(case):
     for line in (Path(case) / "DEM/in.liggghts").read_text().splitlines():
         words = line.split()
@@ -579,11 +604,12 @@ def _deck_timestep(case):
 
 def run_benchmark(outdir, ns=(35, 315, 3000, 10000), steps=None, warmup=WARMUP, nprocs=1, three_d=True,
                   n3d=216, reuse=False, env=None, delta_t=DT, solver="interIbDemFoam",
-                  stock="/usr/bin/interFoam", log=print, mesh_factors=(1,)):
+                  stock="/usr/bin/interFoam", log=print, mesh_factors=(1,), repeat=1):
     """Build and run every case (coupled, then stock); returns the rows of cost.csv.
     steps: measured steps per case (default 10; 20 for cases under 1,000 particles in 2D).
     mesh_factors: each 2D N runs in tanks of about these multiples of its cells (the
-    3D case at 1)."""
+    3D case at 1). repeat: each case's pair of runs R times, one pair after the other;
+    the row is combine_repeats of theirs."""
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     todo = [(2, n, m) for n in ns for m in mesh_factors] + ([(3, n3d, 1)] if three_d else [])
@@ -597,23 +623,30 @@ def run_benchmark(outdir, ns=(35, 315, 3000, 10000), steps=None, warmup=WARMUP, 
             setup["mesh_factor"] = m
         setup = json.dumps(setup)
         stock_root = outdir / name / "stock"
-        coupled = saved_run(root, setup) if reuse else None
-        plain = saved_run(stock_root, setup) if reuse else None
-        case = cost_case(root, n, dims, k, warmup, nprocs, delta_t, write=coupled is None, mesh_factor=m)
+        coupled = [saved_run(root, setup, i) if reuse else None for i in range(repeat)]
+        plain = [saved_run(stock_root, setup, i) if reuse else None for i in range(repeat)]
+        meshed = coupled[0] is not None
+        case = cost_case(root, n, dims, k, warmup, nprocs, delta_t, write=not meshed, mesh_factor=m)
         log(f"ekijoka: {name}: {case.n} particles, {case.n_cells} cells, tank {case.describe()['tank']}, "
-            f"{k} + {warmup} steps of {delta_t:g} s" + (" (reused)" if coupled and plain else ""))
+            f"{k} + {warmup} steps of {delta_t:g} s" + (f", {repeat} times" if repeat > 1 else "")
+            + (" (reused)" if all(coupled) and all(plain) else ""))
         start = time.perf_counter()
-        if coupled is None:
+        if not meshed:
             mesh_case(root, env)
-        if plain is None:
+        if plain[0] is None:
             stock_case(root, stock_root)        # the same mesh and initial fields
-        if coupled is None:
-            coupled = run_case(root, solver, env, nprocs, setup)
-        if plain is None:
-            plain = run_case(stock_root, stock, env, nprocs, setup)
-        rows.append(measure(case, coupled, plain, warmup, nprocs))
+        pairs = []
+        for i in range(repeat):
+            if coupled[i] is None:
+                coupled[i] = run_case(root, solver, env, nprocs, setup, i)
+            if plain[i] is None:
+                plain[i] = run_case(stock_root, stock, env, nprocs, setup, i)
+            pairs.append(measure(case, coupled[i], plain[i], warmup, nprocs))
+        rows.append(combine_repeats(pairs))
         log(f"ekijoka: {name}: coupled {rows[-1]['coupled_s']:.3g} s/step, stock {rows[-1]['stock_s']:.3g} "
-            f"s/step (x{rows[-1]['ratio']:.2f}); {time.perf_counter() - start:.0f} s")
+            f"s/step (x{rows[-1]['ratio']:.2f}"
+            + (f", {rows[-1]['ratio_min']:.2f}-{rows[-1]['ratio_max']:.2f} over {repeat} pairs" if repeat > 1
+               else "") + f"); {time.perf_counter() - start:.0f} s")
     return rows
 
 
@@ -639,7 +672,9 @@ def markdown_table(rows):
         cells = [r["case"], str(r["cells"]), str(r["np"])]
         cells += [nan_fmt(1e3 * r.get(f"{p}_s", np.nan), ".2f") for p in parts]
         cells += [nan_fmt(1e3 * r["coupled_s"], ".1f"), nan_fmt(1e3 * r["stock_s"], ".1f"),
-                  f"{nan_fmt(r['ratio'], '.2f')}/{nan_fmt(r['ratio_cpu'], '.2f')}",
+                  f"{nan_fmt(r['ratio'], '.2f')}/{nan_fmt(r['ratio_cpu'], '.2f')}"
+                  + (f" ({nan_fmt(r['ratio_min'], '.2f')}-{nan_fmt(r['ratio_max'], '.2f')})"
+                     if r.get("repeats", 1) > 1 else ""),
                   f"{nan_fmt(r['p_iterations'], '.1f')}/{nan_fmt(r['stock_p_iterations'], '.1f')}",
                   nan_fmt(r["extra_us_per_particle_step"], ".1f"),
                   f"{nan_fmt(r['IB_us_per_particle'], '.1f')}/{nan_fmt(r['IB_us_per_particle_fastest'], '.1f')}"

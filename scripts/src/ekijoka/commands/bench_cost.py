@@ -36,7 +36,12 @@ measured. Writes
   OUTDIR/cost.md    the table printed at the end;
   OUTDIR/cost.png   time per step of each part against N, and the ratio to stock; with
                     --mesh, the IB's microseconds per particle-step against the cells.
-A value the solver does not print is nan. The cases stay in OUTDIR/<2d|3d>_n<N>[_mesh<K>]/
+With --repeat R each case's pair of runs (coupled, then stock right after it) runs R
+times: every time in the row is the median over the R pairs, ratio and ratio_cpu the
+median of the pairs' own ratios, with ratio_min, ratio_max (and the same for the CPU
+ratio) and repeats; the table shows the range in brackets. On a shared machine the
+speed of the minute changes a run's time by a fifth: a pair shares its minute, and the
+median drops the pair a burst hit. A value the solver does not print is nan. The cases stay in OUTDIR/<2d|3d>_n<N>[_mesh<K>]/
 {coupled,stock}; --reuse reads the runs already finished there with the same set-up."""
 import time
 from pathlib import Path
@@ -64,6 +69,9 @@ def add_parser(sub):
     p.add_argument("--mesh", nargs="+", type=float, default=[1.0],
                    help="2D cases: tanks of about these multiples of the cells (default 1; "
                         "e.g. 1 2 4: the same N in 1x, 2x and 4x the cells)")
+    p.add_argument("--repeat", type=int, default=1,
+                   help="run each case's pair (coupled, then stock) this many times and take the "
+                        "medians (default 1; 3 or 5 on a shared machine)")
     p.add_argument("--reuse", action="store_true", help="read runs already finished in OUTDIR")
 
 
@@ -80,12 +88,14 @@ def run(args):
         raise EkijokaError(f"--dt {args.dt}: must be positive")
     if any(m < 1 for m in args.mesh):
         raise EkijokaError(f"--mesh {' '.join(f'{m:g}' for m in args.mesh)}: each at least 1")
+    if args.repeat < 1:
+        raise EkijokaError(f"--repeat {args.repeat}: at least 1")
     if not args.n and not args.three_d:
         raise EkijokaError("no case: give --n N ... or --3d")
     out = Path(args.outdir)
     start = time.perf_counter()
     rows = run_benchmark(out, args.n, args.steps, args.warmup, args.np, args.three_d, args.n3d,
-                         args.reuse, foam_env(), args.dt, mesh_factors=args.mesh)
+                         args.reuse, foam_env(), args.dt, mesh_factors=args.mesh, repeat=args.repeat)
     write_csv(rows, out / "cost.csv")
     table = markdown_table(rows)
     (out / "cost.md").write_text(table)

@@ -150,6 +150,20 @@ Foam::label Foam::ekijoka::cellLocator::findCell(const point& p) const
 }
 
 
+Foam::label Foam::ekijoka::cellLocator::findCell
+(
+    const point& p,
+    const label hint
+) const
+{
+    if (hint >= 0 && mesh_.pointInCell(p, hint, polyMesh::FACE_PLANES))
+    {
+        return hint;
+    }
+    return findCell(p);
+}
+
+
 bool Foam::ekijoka::cellLocator::movePoints()
 {
     build();

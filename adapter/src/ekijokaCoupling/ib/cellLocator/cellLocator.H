@@ -76,6 +76,11 @@ public:
         //- The cell of this rank that holds p, or -1
         label findCell(const point& p) const;
 
+        //- The same, trying cell hint first (-1: none): a point that moved
+        //  a little since it was found there (a particle's probe from one
+        //  coupling step to the next) is most often still in it
+        label findCell(const point& p, const label hint) const;
+
         //- Rebuild for moved points
         virtual bool movePoints();
 };

@@ -25,6 +25,7 @@ Foam::ekijoka::particleStencils::particleStencils
     nearest_(active_ ? mesh.nCells() : 0, -1),
     dist_(active_ ? mesh.nCells() : 0, GREAT),
     shift_(active_ ? mesh.nCells() : 0, Zero),
+    probeHint_(active_ ? mesh.nCells() : 0, -1),
     probes_(mesh),
     nOwnProbes_(0),
     nRequests_(0)
@@ -202,7 +203,11 @@ void Foam::ekijoka::particleStencils::locate()
             // c; beyond a cyclic patch, the same point inside the mesh
             const point xProbe = lattice.wrap(C[c] + (probe_*h_ - d)*n);
             probePoint_.append(xProbe);
-            const label pc = d > 0 ? locator.findCell(xProbe) : -1;
+            // (a particle moves a fraction of a cell per coupling step: its
+            // probe through c is most often still in last step's cell)
+            const label pc =
+                d > 0 ? locator.findCell(xProbe, probeHint_[c]) : -1;
+            if (d > 0) probeHint_[c] = pc;
             probeCell_.append(pc);
             // the interpolation weights of the probe, kept until the
             // particles move (interpolationCellPoint would find them anew

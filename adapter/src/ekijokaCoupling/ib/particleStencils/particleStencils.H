@@ -111,6 +111,9 @@ class particleStencils
         DynamicList<label> forcing_;    //!< cells with d < band
         DynamicList<label> previousForcing_;
         DynamicList<label> probeCell_;  //!< per forcing cell (-1: off-rank)
+        labelList probeHint_;           //!< per mesh cell: the cell its
+                                        //   probe was in at the last
+                                        //   update, or -1
         DynamicList<point> probePoint_;
 
         //- The probes this rank interpolates: its own on-rank probes (in

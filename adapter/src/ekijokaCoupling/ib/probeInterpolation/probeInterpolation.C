@@ -1,5 +1,8 @@
 #include "probeInterpolation.H"
 #include "interpolationCellPoint.H"
+#include "volPointInterpolation.H"
+#include "cellPointWeight.H"
+#include "tetIndices.H"
 #include "pointConstraints.H"
 #include "pointMesh.H"
 #include "emptyPolyPatch.H"
@@ -61,6 +64,67 @@ void syncCoupledPoints
     {
         data[i] = elems[i];
     }
+}
+
+
+// The tetrahedron of cell celli that holds x and the barycentric weights of
+// x in it, as cellPointWeight::findTetrahedron finds them: the cell's
+// tetrahedra (polyMeshTetDecomposition::cellTetIndices: its faces in order,
+// the triangles of each from its base point) tried in the same order with
+// the same tolerance, the nearest one if none holds x. The same tetrahedron
+// and weights bit for bit, without the lists of tetrahedra cellPointWeight
+// allocates for every probe.
+void findTetrahedron
+(
+    const Foam::polyMesh& mesh,
+    const Foam::point& x,
+    const Foam::label celli,
+    Foam::barycentric& weights,
+    Foam::triFace& vertices
+)
+{
+    using namespace Foam;
+    const scalar tol = cellPointWeight::tol;
+    const scalar cellVolume = mesh.cellVolumes()[celli];
+    const cell& cellFaces = mesh.cells()[celli];
+    for (const label facei : cellFaces)
+    {
+        const label nPoints = mesh.faces()[facei].size();
+        for (label tetPti = 1; tetPti < nPoints - 1; ++tetPti)
+        {
+            const tetIndices tetIs(celli, facei, tetPti);
+            const scalar det = tetIs.tet(mesh).pointToBarycentric(x, weights);
+            if (mag(det/cellVolume) > tol)
+            {
+                const scalar u = weights[0], v = weights[1], w = weights[2];
+                if (u + tol > 0 && v + tol > 0 && w + tol > 0 && u + v + w < 1 + tol)
+                {
+                    vertices = tetIs.faceTriIs(mesh);
+                    return;
+                }
+            }
+        }
+    }
+
+    // x lies just outside every tetrahedron: the nearest one
+    scalar nearest = VGREAT;
+    tetIndices best;
+    for (const label facei : cellFaces)
+    {
+        const label nPoints = mesh.faces()[facei].size();
+        for (label tetPti = 1; tetPti < nPoints - 1; ++tetPti)
+        {
+            const tetIndices tetIs(celli, facei, tetPti);
+            const scalar d = tetIs.tet(mesh).nearestPoint(x).distance();
+            if (d < nearest)
+            {
+                nearest = d;
+                best = tetIs;
+            }
+        }
+    }
+    weights = best.tet(mesh).pointToBarycentric(x);
+    vertices = best.faceTriIs(mesh);
 }
 
 } // End anonymous namespace
@@ -279,9 +343,10 @@ Foam::label Foam::ekijoka::probeInterpolation::append
     const label celli
 )
 {
-    probes_.push_back(cellPointWeight(mesh_, x, celli));
-    const triFace& vertices = probes_.back().faceVertices();
-    for (const label pointi : vertices)
+    probes_.push_back(probe{x, celli, barycentric(Zero), triFace()});
+    probe& pr = probes_.back();
+    findTetrahedron(mesh_, x, celli, pr.weights, pr.vertices);
+    for (const label pointi : pr.vertices)
     {
         probeSlots_.append(slot(pointi));
     }
@@ -364,11 +429,37 @@ void Foam::ekijoka::probeInterpolation::interpolateWholeMesh
     vectorField& values
 ) const
 {
+    // interpolationCellPoint's own point values and sum
+    tmp<pointVectorField> tUp = volPointInterpolation::New(mesh_).interpolate
+    (
+        U, "volPointInterpolate(" + U.name() + ')', true
+    );
+    const pointVectorField& Up = tUp();
+    values.setSize(size());
+    forAll(values, i)
+    {
+        const probe& pr = probes_[i];
+        vector u = U[pr.cell]*pr.weights[0];
+        u += Up[pr.vertices[0]]*pr.weights[1];
+        u += Up[pr.vertices[1]]*pr.weights[2];
+        u += Up[pr.vertices[2]]*pr.weights[3];
+        values[i] = u;
+    }
+}
+
+
+void Foam::ekijoka::probeInterpolation::interpolateReference
+(
+    const volVectorField& U,
+    vectorField& values
+) const
+{
     interpolationCellPoint<vector> interp(U);
     values.setSize(size());
     forAll(values, i)
     {
-        values[i] = interp.interpolate(probes_[i]);
+        const probe& pr = probes_[i];
+        values[i] = interp.interpolate(cellPointWeight(mesh_, pr.position, pr.cell));
     }
 }
 
@@ -430,9 +521,9 @@ void Foam::ekijoka::probeInterpolation::interpolate
     values.setSize(size());
     forAll(values, i)
     {
-        const barycentric& w = probes_[i].weights();
+        const barycentric& w = probes_[i].weights;
         const label* slots = &probeSlots_[3*i];
-        vector u = U[probes_[i].cell()]*w[0];
+        vector u = U[probes_[i].cell]*w[0];
         u += pointValues_[slots[0]]*w[1];
         u += pointValues_[slots[1]]*w[2];
         u += pointValues_[slots[2]]*w[3];
@@ -442,7 +533,7 @@ void Foam::ekijoka::probeInterpolation::interpolate
     if (debug)
     {
         vectorField whole;
-        interpolateWholeMesh(U, whole);
+        interpolateReference(U, whole);
         scalar largest = 0, speed = 0;
         forAll(values, i)
         {

@@ -37,15 +37,18 @@ Description
         the size of one halo exchange of the pressure solver);
       - where patches meet, the constraints of pointConstraints
         (constrainCorners), as volPointInterpolation applies them.
-    The sums are taken in volPointInterpolation's order, so the probe
-    velocities are those of interpolationCellPoint bit for bit. The debug
-    switch (DebugSwitches { probeInterpolation 1; } in controlDict) checks it
-    in every corrector and prints the largest difference.
+    The sums are taken in volPointInterpolation's order, and each probe's
+    tetrahedron is found as cellPointWeight finds it (the cell's tetrahedra
+    tried in the same order, without the lists it allocates for each
+    probe), so the probe velocities are those of interpolationCellPoint bit
+    for bit. The debug switch (DebugSwitches { probeInterpolation 1; } in
+    controlDict) checks it in every corrector against interpolationCellPoint
+    and cellPointWeight themselves and prints the largest difference.
 
     A mesh with any other constraint or coupled patch (symmetry, wedge,
     cyclic, ...), whose point values OpenFOAM corrects further, is
-    interpolated as before, through interpolationCellPoint over the whole
-    mesh; the solver says so once.
+    interpolated from volPointInterpolation's point values over the whole
+    mesh (as interpolationCellPoint does); the solver says so once.
 
 SourceFiles
     probeInterpolation.C
@@ -55,7 +58,8 @@ SourceFiles
 #define ekijoka_probeInterpolation_H
 
 #include "volFields.H"
-#include "cellPointWeight.H"
+#include "barycentric.H"
+#include "triFace.H"
 #include "Map.H"
 #include <vector>
 
@@ -77,8 +81,18 @@ class probeInterpolation
         //- Interpolate through interpolationCellPoint (other constraints)
         bool wholeMesh_;
 
-        //- The probes: cell, tetrahedron and barycentric weights
-        std::vector<cellPointWeight> probes_;
+        //- A probe: the tetrahedron of its cell that holds it (the cell's
+        //  centre and a triangle of one of its faces) and its barycentric
+        //  weights there, as cellPointWeight finds them
+        struct probe
+        {
+            point position;
+            label cell;
+            barycentric weights;
+            triFace vertices;
+        };
+
+        std::vector<probe> probes_;
 
         //- Per probe, the slots of its three points
         DynamicList<label> probeSlots_;
@@ -158,8 +172,17 @@ class probeInterpolation
         //- The slot of mesh point pointi (added if new)
         label slot(const label pointi);
 
-        //- The probe values through interpolationCellPoint
+        //- The probe values from volPointInterpolation's point values over
+        //  the whole mesh (what interpolationCellPoint interpolates)
         void interpolateWholeMesh
+        (
+            const volVectorField& U,
+            vectorField& values
+        ) const;
+
+        //- The probe values through interpolationCellPoint and
+        //  cellPointWeight themselves (the debug switch's reference)
+        void interpolateReference
         (
             const volVectorField& U,
             vectorField& values
