@@ -11,8 +11,8 @@ from foamlib import FoamFile
 
 from ekijoka.cases import repo_root
 from ekijoka.readers import last_frame
-from ekijoka.bench.cost import (PB_FRACTION, SolverRun, block_layout, combine_repeats, cost_case, markdown_table, measure,
-                                 parse_log, stock_case)
+from ekijoka.bench.cost import (PB_FRACTION, SolverRun, block_layout, combine_repeats, cost_case, first_steps,
+                                 markdown_table, measure, overlap_steps, parse_log, stock_case)
 
 REPO_DECK = "liggghts-inputs/particleBlock/in.liggghts"
 
@@ -233,6 +233,26 @@ def test_repeats_give_medians(tmp_path):
     assert (row["ratio_min"], row["ratio_max"]) == (pytest.approx(3.6), pytest.approx(6.5))
     assert row["ratio_cpu"] == pytest.approx(0.65 / 0.3) and row["ratio_cpu_max"] == row["ratio_cpu_min"]
     assert "(3.60-6.50)" in markdown_table([row])
+
+
+def test_runs_alongside_are_measured_while_both_ran(tmp_path):
+    """measure() of two runs started together: stock's three steps end at 1.4 s, the
+    coupled run's third step at 11.6 - 10 = 1.6 s, after stock ended: the coupled run is
+    measured over its first two steps only (one after the warm-up), its parts too; its
+    end-of-run lines (traffic, IB cells) are read all the same. Runs one after the other
+    are measured whole."""
+    case = cost_case(tmp_path / "n35", 35, steps=2, warmup=1)
+    stamps = [0.3, 0.9, 1.6]
+    coupled = SolverRun("interIbDemFoam", COUPLED_LOG, stamps, 2.0, 300.0, 0, started=100.0)
+    stock = SolverRun("interFoam", STOCK_LOG, [1.0, 1.2, 1.4], 2.0, 100.0, 0, started=100.0)
+    assert overlap_steps(coupled, stock) == (2, 3)
+    row = measure(case, coupled, stock, warmup=1)
+    assert row["steps_measured"] == 1 and row["stock_steps_measured"] == 2
+    assert row["coupled_s"] == pytest.approx(0.6) and row["stock_s"] == pytest.approx(0.2)
+    assert row["fluid_s"] == pytest.approx(parse_log(first_steps(coupled, 2).log, 1)["parts"]["fluid"])
+    assert row["sent_bytes"] == 3360 and row["ib_forcing_cells"] == pytest.approx(800)
+    later = SolverRun("interFoam", STOCK_LOG, [1.0, 1.2, 1.4], 2.0, 100.0, 0, started=103.0)
+    assert overlap_steps(coupled, later) == (3, 3)
 
 
 def test_bad_input_is_one_line(tmp_path, capsys):

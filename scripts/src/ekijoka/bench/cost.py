@@ -470,6 +470,7 @@ class SolverRun:
     maxrss_mb: float      # largest resident set of any rank (wait4)
     returncode: int
     load_avg: float = float("nan")    # the machine's 1-minute load average at the start
+    started: float = float("nan")     # perf_counter at the start (runs of one benchmark compare)
 
 
 def run_timed(cmd, cwd, env, log_path, name):
@@ -490,7 +491,7 @@ def run_timed(cmd, cwd, env, log_path, name):
     _, status, usage = os.wait4(proc.pid, 0)
     proc.returncode = os.waitstatus_to_exitcode(status)
     wall = time.perf_counter() - start
-    return SolverRun(name, "".join(lines), stamps, wall, usage.ru_maxrss / 1024.0, proc.returncode, load)
+    return SolverRun(name, "".join(lines), stamps, wall, usage.ru_maxrss / 1024.0, proc.returncode, load, start)
 
 
 def mesh_case(case: Path, env):
@@ -521,6 +522,57 @@ def run_case(case: Path, solver, env, nprocs=1, setup="", repeat=0):
     return r
 
 
+def run_pair_alongside(coupled_case: Path, stock_case_: Path, solver, stock, env, setup="", repeat=0):
+    """The coupled solver and stock interFoam started together, one on each core (1 rank
+    each): both see the machine's speed of the same seconds. Returns (coupled, stock)."""
+    import threading
+
+    runs = {}
+
+    def one(key, case, name):
+        try:
+            runs[key] = run_case(case, name, env, 1, setup, repeat)
+        except EkijokaError as e:
+            runs[key] = e
+
+    threads = [threading.Thread(target=one, args=("coupled", coupled_case, solver)),
+               threading.Thread(target=one, args=("stock", stock_case_, stock))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for r in runs.values():
+        if isinstance(r, EkijokaError):
+            raise r
+    return runs["coupled"], runs["stock"]
+
+
+def overlap_steps(a: SolverRun, b: SolverRun):
+    """Steps of each run that ended while both ran (runs started together); all of them
+    for runs one after the other or without start times."""
+    if not (np.isfinite(a.started) and np.isfinite(b.started)):
+        return len(a.stamps), len(b.stamps)
+    end = min(a.started + (a.stamps[-1] if a.stamps else 0), b.started + (b.stamps[-1] if b.stamps else 0))
+    if end <= max(a.started, b.started):
+        return len(a.stamps), len(b.stamps)
+    return tuple(sum(1 for t in r.stamps if r.started + t <= end + 1e-9) for r in (a, b))
+
+
+def first_steps(run_: SolverRun, k):
+    """The run cut after its k-th time step (its log up to the k-th ExecutionTime line)."""
+    if k >= len(run_.stamps):
+        return run_
+    lines, seen = [], 0
+    for line in run_.log.splitlines(keepends=True):
+        lines.append(line)
+        if re.match(r"^(?:\[\d+\]\s*)?ExecutionTime\s*=", line):
+            seen += 1
+            if seen == k:
+                break
+    return SolverRun(run_.solver, "".join(lines), run_.stamps[:k], run_.wall, run_.maxrss_mb, run_.returncode,
+                     run_.load_avg, run_.started)
+
+
 def saved_run(case: Path, setup, repeat=0):
     """The finished run of this setup in case (bench_run.json, or bench_run.k.json of
     repeat k), or None."""
@@ -534,15 +586,24 @@ def saved_run(case: Path, setup, repeat=0):
 
 
 def measure(case: CostCase, coupled: SolverRun, stock: SolverRun, warmup=WARMUP, nprocs=1):
-    """One row of cost.csv (see the command's docstring for the columns)."""
+    """One row of cost.csv (see the command's docstring for the columns). Runs that ran
+    alongside are measured over the steps both ran through (overlap_steps): the one that
+    went on alone after the other ended is cut there."""
+    kc, ks = overlap_steps(coupled, stock)
+    alongside = (kc, ks) != (len(coupled.stamps), len(stock.stamps))
+    whole = parse_log(coupled.log, warmup)
+    coupled, stock = first_steps(coupled, kc), first_steps(stock, ks)
     c, s = parse_log(coupled.log, warmup), parse_log(stock.log, warmup)
+    # what the solver prints at its end: from the whole log
+    for key in ("sent", "received", "ib_cells", "peak_mb"):
+        c[key] = whole[key]
     if c["measured"] < 1 or s["measured"] < 1:
         raise EkijokaError(f"{case.root}: {c['steps']} coupled and {s['steps']} stock steps; "
                            f"more than --warmup {warmup} are needed")
-    if c["steps"] != s["steps"]:
+    if c["steps"] != s["steps"] and not alongside:
         raise EkijokaError(f"{case.root}: the coupled solver took {c['steps']} steps, interFoam {s['steps']}")
     row = case.describe()
-    row.update(np=nprocs, steps_measured=c["measured"])
+    row.update(np=nprocs, steps_measured=c["measured"], stock_steps_measured=s["measured"])
     for name, value in c["parts"].items():
         row[f"{name}_s"] = value
     for name, value in c["fastest"].items():
@@ -604,12 +665,13 @@ def _deck_timestep(case):
 
 def run_benchmark(outdir, ns=(35, 315, 3000, 10000), steps=None, warmup=WARMUP, nprocs=1, three_d=True,
                   n3d=216, reuse=False, env=None, delta_t=DT, solver="interIbDemFoam",
-                  stock="/usr/bin/interFoam", log=print, mesh_factors=(1,), repeat=1):
+                  stock="/usr/bin/interFoam", log=print, mesh_factors=(1,), repeat=1, alongside=False):
     """Build and run every case (coupled, then stock); returns the rows of cost.csv.
     steps: measured steps per case (default 10; 20 for cases under 1,000 particles in 2D).
     mesh_factors: each 2D N runs in tanks of about these multiples of its cells (the
     3D case at 1). repeat: each case's pair of runs R times, one pair after the other;
-    the row is combine_repeats of theirs."""
+    the row is combine_repeats of theirs. alongside: each pair's two runs start together,
+    one on each core (1 rank each; measure() takes the steps both ran through)."""
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     todo = [(2, n, m) for n in ns for m in mesh_factors] + ([(3, n3d, 1)] if three_d else [])
@@ -621,6 +683,8 @@ def run_benchmark(outdir, ns=(35, 315, 3000, 10000), steps=None, warmup=WARMUP, 
         setup = dict(dims=dims, n=n, steps=k, warmup=warmup, np=nprocs, dt=delta_t)
         if m != 1:
             setup["mesh_factor"] = m
+        if alongside:
+            setup["alongside"] = True
         setup = json.dumps(setup)
         stock_root = outdir / name / "stock"
         coupled = [saved_run(root, setup, i) if reuse else None for i in range(repeat)]
@@ -637,6 +701,8 @@ def run_benchmark(outdir, ns=(35, 315, 3000, 10000), steps=None, warmup=WARMUP, 
             stock_case(root, stock_root)        # the same mesh and initial fields
         pairs = []
         for i in range(repeat):
+            if alongside and (coupled[i] is None or plain[i] is None):
+                coupled[i], plain[i] = run_pair_alongside(root, stock_root, solver, stock, env, setup, i)
             if coupled[i] is None:
                 coupled[i] = run_case(root, solver, env, nprocs, setup, i)
             if plain[i] is None:

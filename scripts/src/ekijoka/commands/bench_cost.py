@@ -41,7 +41,12 @@ times: every time in the row is the median over the R pairs, ratio and ratio_cpu
 median of the pairs' own ratios, with ratio_min, ratio_max (and the same for the CPU
 ratio) and repeats; the table shows the range in brackets. On a shared machine the
 speed of the minute changes a run's time by a fifth: a pair shares its minute, and the
-median drops the pair a burst hit. A value the solver does not print is nan. The cases stay in OUTDIR/<2d|3d>_n<N>[_mesh<K>]/
+median drops the pair a burst hit. With --alongside each pair's two runs start
+together, one on each core (1 rank each): the machine's speed of those seconds is the
+same for both, and each is measured over the steps that ended while both ran (the coupled
+run, the slower one, is cut where stock ended; stock_steps_measured says how many of
+stock's); both run slower than alone (they share the memory bus), their ratio varies far
+less from pair to pair. A value the solver does not print is nan. The cases stay in OUTDIR/<2d|3d>_n<N>[_mesh<K>]/
 {coupled,stock}; --reuse reads the runs already finished there with the same set-up."""
 import time
 from pathlib import Path
@@ -72,6 +77,9 @@ def add_parser(sub):
     p.add_argument("--repeat", type=int, default=1,
                    help="run each case's pair (coupled, then stock) this many times and take the "
                         "medians (default 1; 3 or 5 on a shared machine)")
+    p.add_argument("--alongside", action="store_true",
+                   help="start each pair's coupled and stock runs together, one on each core "
+                        "(1 rank each): both run at the machine's speed of the same seconds")
     p.add_argument("--reuse", action="store_true", help="read runs already finished in OUTDIR")
 
 
@@ -88,6 +96,8 @@ def run(args):
         raise EkijokaError(f"--dt {args.dt}: must be positive")
     if any(m < 1 for m in args.mesh):
         raise EkijokaError(f"--mesh {' '.join(f'{m:g}' for m in args.mesh)}: each at least 1")
+    if args.alongside and args.np != 1:
+        raise EkijokaError(f"--alongside with -np {args.np}: the two runs take a core each (1 rank)")
     if args.repeat < 1:
         raise EkijokaError(f"--repeat {args.repeat}: at least 1")
     if not args.n and not args.three_d:
@@ -95,7 +105,8 @@ def run(args):
     out = Path(args.outdir)
     start = time.perf_counter()
     rows = run_benchmark(out, args.n, args.steps, args.warmup, args.np, args.three_d, args.n3d,
-                         args.reuse, foam_env(), args.dt, mesh_factors=args.mesh, repeat=args.repeat)
+                         args.reuse, foam_env(), args.dt, mesh_factors=args.mesh, repeat=args.repeat,
+                         alongside=args.alongside)
     write_csv(rows, out / "cost.csv")
     table = markdown_table(rows)
     (out / "cost.md").write_text(table)
