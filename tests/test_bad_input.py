@@ -12,8 +12,8 @@ GOOD_DECK = (deck_header((0, 0, 0), (0.1, 0.1, 0.1)) + "create_atoms 1 single 0.
 GOOD_PROPS = 'deck "DEM/in.liggghts";\ncouplingInterval 1;\n'
 
 
-def expect_error(case, env, *words, nprocs=1):
-    proc = run_solver(case.root, env, nprocs=nprocs, check=False)
+def expect_error(case, env, *words, nprocs=1, solver="interIbDemFoam"):
+    proc = run_solver(case.root, env, nprocs=nprocs, check=False, solver=solver)
     assert proc.returncode != 0, "the solver accepted bad input"
     lines = error_lines(proc)
     assert len(lines) == 1, f"expected one error line, got {lines}\n{proc.stdout[-2000:]}{proc.stderr[-2000:]}"
@@ -287,6 +287,9 @@ def test_local_exchange_on_a_periodic_mesh_in_parallel(tmp_path, foam_env):
                  foam_env, "constant/demProperties", "exchange", "allToAll", nprocs=2)
 
 
-def test_unknown_pressure_guess(tmp_path, foam_env):
-    c = case(tmp_path, pimple_controls="pressureGuess linear;")
-    expect_error(c, foam_env, "system/fvSolution", "PIMPLE.pressureGuess", "linear", "extrapolate")
+@pytest.mark.parametrize("single_phase", [False, True], ids=["interIbDemFoam", "pimpleIbDemFoam"])
+def test_unknown_pressure_guess(tmp_path, foam_env, single_phase):
+    c = case(tmp_path, pimple_controls="pressureGuess linear;", single_phase=single_phase,
+             **({"cells": (28, 28, 28)} if single_phase else {}))
+    expect_error(c, foam_env, "system/fvSolution", "PIMPLE.pressureGuess", "linear", "extrapolate",
+                 solver="pimpleIbDemFoam" if single_phase else "interIbDemFoam")

@@ -1,4 +1,4 @@
-"""PIMPLE pressureGuess extrapolate (interIbDemFoam, pressureGuess.H): the first pressure
+"""PIMPLE pressureGuess extrapolate (adapter/solvers/include/pressureGuess.H): the first pressure
 corrector of a step starts from p_rgh extrapolated in time. The pressure iterations fall,
 and where a corrector stops at a relative tolerance its answer moves toward the exact
 one. (Its restart is in test_restart: its tanks use it; a bad value in test_bad_input.)"""
@@ -13,10 +13,12 @@ W = 0.2
 STEPS = 60
 
 
-def sinking_grains(root, guess, solver="solver GAMG; smoother DIC; tolerance 1e-7; relTol 0.05;"):
+def sinking_grains(root, guess, solver="solver GAMG; smoother DIC; tolerance 1e-7; relTol 0.05;",
+                   single_phase=False):
     """A block of 3 x 3 disks (d/h 4, 1.5 times water's density) sinking from rest through
     water under air in a closed 2D box, as particleBlock's does; the pressure solved as
-    particleBlock's (GAMG, the first corrector to relTol 0.05, the final one to 1e-7)."""
+    particleBlock's (GAMG, the first corrector to relTol 0.05, the final one to 1e-7).
+    single_phase: the box full of water, pimpleIbDemFoam (kinematic p)."""
     deck = deck_header((0, 0, 0), (W, W, 0.01), gravity=(0, -1, 0), periodic="f f p")
     for x in (0.06, 0.1, 0.14):
         for y in (0.1, 0.13, 0.16):
@@ -24,19 +26,20 @@ def sinking_grains(root, guess, solver="solver GAMG; smoother DIC; tolerance 1e-
     deck += "set group all diameter 0.02 density 1500\n" + DECK_FOOTER
     props = 'deck "DEM/in.liggghts";\nimmersedBoundary { virtualMass 1.5; referenceDensity 1000; }\n'
     return BoxCase(root, hi=(W, W, 0.01), cells=(40, 40, 1), g=(0.0, -9.81, 0.0), empty_z=True,
-                   sigma=0.0, water_box=((-1, -1, -1), (1, 0.18, 1)), deck=deck, dem_properties=props,
-                   end_time=STEPS * 1e-3, write_interval=STEPS * 1e-3, delta_t=1e-3,
-                   pressure_solver=solver, pimple_controls=f"pressureGuess {guess};").write()
+                   sigma=0.0, water_box=None if single_phase else ((-1, -1, -1), (1, 0.18, 1)), deck=deck,
+                   dem_properties=props, end_time=STEPS * 1e-3, write_interval=STEPS * 1e-3, delta_t=1e-3,
+                   pressure_solver=solver, pimple_controls=f"pressureGuess {guess};",
+                   single_phase=single_phase).write()
 
 
 def iterations(log):
-    """The p_rgh iterations of each corrector, in order."""
-    return [int(n) for n in re.findall(r"Solving for p_rgh,.*No Iterations (\d+)", log)]
+    """The pressure (p_rgh or p) iterations of each corrector, in order."""
+    return [int(n) for n in re.findall(r"Solving for p(?:_rgh)?,.*No Iterations (\d+)", log)]
 
 
 def velocities(case, env):
     """The pressure iterations of each corrector, and the particles' velocities at the end."""
-    proc = run_solver(case.root, env)
+    proc = run_solver(case.root, env, solver="pimpleIbDemFoam" if case.single_phase else "interIbDemFoam")
     h = ekijoka.read_particles(case.root / "postProcessing/particles.csv")
     rows = h.at(h.times[-1])
     order = np.argsort(rows["id"])

@@ -51,7 +51,11 @@
     // Update the pressure BCs to ensure flux consistency
     constrainPressure(p_rgh, U, phiHbyA, rAUf, MRF);
 
-    #include "pressureGuess.H"
+    if (pimple.firstIter() && pimple.corrPISO() == 1)
+    {
+        volScalarField& pGuessed = p_rgh;
+        #include "pressureGuess.H"
+    }
 
     while (pimple.correctNonOrthogonal())
     {

@@ -1,5 +1,6 @@
-//- pimpleFoam's PIMPLE loop (v1912 pimpleFoam.C), unchanged; a fragment of
-//  its own so that the solver's main file stays control flow.
+//- pimpleFoam's PIMPLE loop (v1912 pimpleFoam.C) and, before the first
+//  momentum equation of a step, the first pressure guess (pressureGuess.H);
+//  a fragment of its own so that the solver's main file stays control flow.
 while (pimple.loop())
 {
     if (pimple.firstIter() || moveMeshOuterCorrectors)
@@ -28,6 +29,12 @@ while (pimple.loop())
                 #include "meshCourantNo.H"
             }
         }
+    }
+
+    if (pimple.firstIter())
+    {
+        volScalarField& pGuessed = p;
+        #include "pressureGuess.H"
     }
 
     #include "UEqn.H"

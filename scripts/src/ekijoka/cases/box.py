@@ -70,7 +70,7 @@ class BoxCase:
     water_box: tuple = None     # ((lo), (hi)): water inside this box, air elsewhere (setFields)
     max_co: float = 0.5         # maxCo and maxAlphaCo of an adjustable step
     alpha_controls: str = "nAlphaCorr 1; nAlphaSubCycles 1; cAlpha 1; MULESCorr no; nLimiterIter 3;"
-    pimple_controls: str = ""   # more PIMPLE keys (interIbDemFoam), e.g. "pressureGuess extrapolate;"
+    pimple_controls: str = ""   # more PIMPLE keys, e.g. "pressureGuess extrapolate;"
     transport: str = ("water { transportModel Newtonian; nu 1e-06; rho 1000; }\n"
                       "air { transportModel Newtonian; nu 1.48e-05; rho 1; }")
     env: dict = field(default_factory=dict)
@@ -226,8 +226,8 @@ snGradSchemes { default corrected; }
  UFinal { $U; }
 }
 PIMPLE { momentumPredictor yes; nOuterCorrectors 1; nCorrectors 2; nNonOrthogonalCorrectors 0;
-  pRefCell 0; pRefValue 0; }
-""" % self.pressure_solver)
+  pRefCell 0; pRefValue 0; %s }
+""" % (self.pressure_solver, self.pimple_controls))
 
 
 def run(cmd, cwd, env, check=True, timeout=900):
