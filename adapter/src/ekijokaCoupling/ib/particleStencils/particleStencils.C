@@ -144,8 +144,14 @@ void Foam::ekijoka::particleStencils::locate()
 
     const cellLocator& locator = cellLocator::New(mesh_);
     const periodicLattice& lattice = periodicLattice::New(mesh_);
-    // this rank's cells: an image whose box misses them is skipped
-    const boundBox rankBb(mesh_.points(), false);
+    // this rank's cells: an image whose box misses them is skipped (the box
+    // of all the rank's points, found once: a pass over the points every
+    // coupling step was a cost of the mesh, not of the particles)
+    if (rankBb_.empty() || mesh_.moving())
+    {
+        rankBb_ = boundBox(mesh_.points(), false);
+    }
+    const boundBox& rankBb = rankBb_;
     // cellPointWeight (the probes' weights) takes the mesh's tet base
     // points, which the mesh finds on first use collectively (it syncs the
     // processor faces): find them here on every rank, or a rank that has

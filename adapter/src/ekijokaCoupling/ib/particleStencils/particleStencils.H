@@ -98,6 +98,7 @@ class particleStencils
         scalar h_;                      //!< cell size [m]
         label emptyDir_;                //!< -1 in 3D
 
+        boundBox rankBb_;               //!< this rank's points (inverted: not yet)
         labelList ids_;                 //!< cloud ids the cells were found for
         vectorField located_;           //!< positions the cells were found for
 
