@@ -360,6 +360,8 @@ def stock_case(coupled: Path, dest: Path) -> Path:
 
 _RANK = r"^(?:\[(\d+)\]\s*)?"
 _NUM = r"[-+0-9.eEinfa]+"
+# an ExecutionTime line (a rank's prefix allowed), up to its value
+_EXECUTION_TIME = r"^(?:\[\d+\]\s*)?ExecutionTime\s*=\s*"
 
 
 def _pairs(text):
@@ -410,7 +412,7 @@ def parse_log(text, warmup=WARMUP):
         if m:
             cpu_rows.append(_pairs(m.group(2)))
             continue
-        m = re.match(r"^(?:\[\d+\]\s*)?ExecutionTime\s*=\s*(" + _NUM + r")\s*s", line)
+        m = re.match(_EXECUTION_TIME + "(" + _NUM + r")\s*s", line)
         if m:
             exec_times.append(float(m.group(1)))
             continue
@@ -565,7 +567,7 @@ def first_steps(run_: SolverRun, k):
     lines, seen = [], 0
     for line in run_.log.splitlines(keepends=True):
         lines.append(line)
-        if re.match(r"^(?:\[\d+\]\s*)?ExecutionTime\s*=", line):
+        if re.match(_EXECUTION_TIME, line):
             seen += 1
             if seen == k:
                 break
@@ -591,12 +593,13 @@ def measure(case: CostCase, coupled: SolverRun, stock: SolverRun, warmup=WARMUP,
     went on alone after the other ended is cut there."""
     kc, ks = overlap_steps(coupled, stock)
     alongside = (kc, ks) != (len(coupled.stamps), len(stock.stamps))
-    whole = parse_log(coupled.log, warmup)
-    coupled, stock = first_steps(coupled, kc), first_steps(stock, ks)
-    c, s = parse_log(coupled.log, warmup), parse_log(stock.log, warmup)
-    # what the solver prints at its end: from the whole log
-    for key in ("sent", "received", "ib_cells", "peak_mb"):
-        c[key] = whole[key]
+    c, s = parse_log(first_steps(coupled, kc).log, warmup), parse_log(first_steps(stock, ks).log, warmup)
+    if alongside:
+        # what the solver prints at its end: from the whole log
+        whole = parse_log(coupled.log, warmup)
+        for key in ("sent", "received", "ib_cells", "peak_mb"):
+            c[key] = whole[key]
+        coupled, stock = first_steps(coupled, kc), first_steps(stock, ks)
     if c["measured"] < 1 or s["measured"] < 1:
         raise EkijokaError(f"{case.root}: {c['steps']} coupled and {s['steps']} stock steps; "
                            f"more than --warmup {warmup} are needed")
