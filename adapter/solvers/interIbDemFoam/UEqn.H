@@ -96,11 +96,9 @@
 
     if (pimple.momentumPredictor())
     {
-        solve
+        volVectorField pressureForces
         (
-            UEqn
-         ==
-            rhoRatio*fvc::reconstruct
+            fvc::reconstruct
             (
                 (
                     mixture.surfaceTensionForce()
@@ -109,6 +107,11 @@
                 ) * mesh.magSf()
             )
         );
+        if (!sharpDensity)
+        {
+            pressureForces *= rhoRatio();
+        }
+        solve(UEqn == pressureForces);
 
         fvOptions.correct(U);
     }

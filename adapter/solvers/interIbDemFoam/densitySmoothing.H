@@ -19,10 +19,11 @@
 //  does not hold at the faces leaks as a flux through the particle: 19 mm/s
 //  of spurious current at a resting sphere of density 2500, d/h 4.)
 //
-//  Defines: densitySmoothing (passes), rhoP (the pressure density), rhoG
-//  (the gravity density) and rhoRatio = rho/rhoP (1 when off), which scales
-//  1/A in pEqn.H so that the pressure, gravity and surface-tension
-//  accelerations are divided by rhoP.
+//  Defines: densitySmoothing (passes), sharpDensity (neither on), rhoP (the
+//  pressure density), rhoG (the gravity density) and rhoRatio = rho/rhoP
+//  (left empty when sharpDensity: it would be 1), which scales 1/A in
+//  pEqn.H so that the pressure, gravity and surface-tension accelerations
+//  are divided by rhoP.
 
 const label densitySmoothing =
     pimple.dict().getOrDefault<label>("densitySmoothing", 0);
@@ -44,17 +45,30 @@ for (label pass = 0; pass < densitySmoothing; ++pass)
 }
 const volScalarField& alphaP = tAlphaP();
 
-volScalarField rhoP("rhoP", alphaP*rho1 + (scalar(1) - alphaP)*rho2);
-if (densitySmoothing == 0)
+// Sharp density (no smoothing, no solid in rho): rhoP is interFoam's rho
+// itself and rhoRatio 1, so neither is built nor multiplied by (bit for bit
+// interFoam; a few whole-mesh operations fewer per corrector)
+const bool sharpDensity = densitySmoothing == 0 && !ib.solidMixture();
+tmp<volScalarField> tRhoP(rho);
+if (densitySmoothing > 0)
 {
-    rhoP = rho;   // bit for bit interFoam's rho when off
+    tRhoP = volScalarField::New("rhoP", alphaP*rho1 + (scalar(1) - alphaP)*rho2);
+}
+else if (!sharpDensity)
+{
+    tRhoP = volScalarField::New("rhoP", rho);
 }
 // rhoG is rhoP itself unless the solid mixes in (no copy per iteration then)
-tmp<volScalarField> tRhoG(rhoP);
+tmp<volScalarField> tRhoG(tRhoP());
 if (ib.solidMixture())
 {
-    tRhoG = tmp<volScalarField>::New("rhoG", rhoP);
+    tRhoG = volScalarField::New("rhoG", tRhoP());
+    ib.mixSolidDensity(rho, tRhoP.ref());
 }
+const volScalarField& rhoP = tRhoP();
 const volScalarField& rhoG = tRhoG();
-ib.mixSolidDensity(rho, rhoP);
-const volScalarField rhoRatio("rhoRatio", rho/rhoP);
+tmp<volScalarField> rhoRatio;
+if (!sharpDensity)
+{
+    rhoRatio = volScalarField::New("rhoRatio", rho/rhoP);
+}

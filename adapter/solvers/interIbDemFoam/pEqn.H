@@ -15,7 +15,12 @@
         rAU = 1.0/UEqn.A();
     }
 
-    const volScalarField rAUp("rAUp", rhoRatio*rAU());
+    tmp<volScalarField> trAUp(rAU());
+    if (!sharpDensity)
+    {
+        trAUp = volScalarField::New("rAUp", rhoRatio()*rAU());
+    }
+    const volScalarField& rAUp = trAUp();
     surfaceScalarField rAUf("rAUf", fvc::interpolate(rAUp, "interpolate(rAU)"));
     volVectorField HbyA(constrainHbyA(rAU()*UEqn.H(), U, p_rgh));
     if (ib.active())
