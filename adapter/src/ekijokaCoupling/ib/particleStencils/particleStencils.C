@@ -26,6 +26,7 @@ Foam::ekijoka::particleStencils::particleStencils
     dist_(active_ ? mesh.nCells() : 0, GREAT),
     shift_(active_ ? mesh.nCells() : 0, Zero),
     probeHint_(active_ ? mesh.nCells() : 0, -1),
+    tetHint_(active_ ? mesh.nCells() : 0, labelPair(-1, -1)),
     probes_(mesh),
     nOwnProbes_(0),
     nRequests_(0)
@@ -218,7 +219,7 @@ void Foam::ekijoka::particleStencils::locate()
             // the interpolation weights of the probe, kept until the
             // particles move (interpolationCellPoint would find them anew
             // in every corrector)
-            if (pc >= 0) probes_.append(xProbe, pc);
+            if (pc >= 0) probes_.append(xProbe, pc, tetHint_[c]);
         }
     }
     nOwnProbes_ = probes_.size();

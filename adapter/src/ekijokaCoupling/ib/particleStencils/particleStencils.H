@@ -115,6 +115,9 @@ class particleStencils
         labelList probeHint_;           //!< per mesh cell: the cell its
                                         //   probe was in at the last
                                         //   update, or -1
+        List<labelPair> tetHint_;       //!< per mesh cell: the
+                                        //   tetrahedron (face, triangle)
+                                        //   its probe was in, or (-1, -1)
         DynamicList<point> probePoint_;
 
         //- The probes this rank interpolates: its own on-rank probes (in

@@ -73,19 +73,61 @@ void syncCoupledPoints
 // the triangles of each from its base point) tried in the same order with
 // the same tolerance, the nearest one if none holds x. The same tetrahedron
 // and weights bit for bit, without the lists of tetrahedra cellPointWeight
-// allocates for every probe.
+// allocates for every probe. hint (face, triangle) is tried first and then
+// set to the tetrahedron found.
 void findTetrahedron
 (
     const Foam::polyMesh& mesh,
     const Foam::point& x,
     const Foam::label celli,
     Foam::barycentric& weights,
-    Foam::triFace& vertices
+    Foam::triFace& vertices,
+    Foam::labelPair& hint
 )
 {
     using namespace Foam;
     const scalar tol = cellPointWeight::tol;
     const scalar cellVolume = mesh.cellVolumes()[celli];
+
+    // A probe moves a fraction of a cell per coupling step: most often it
+    // is still in last step's tetrahedron. Taken only when x is inside it by
+    // a margin 1e7 times the search's tolerance (in every barycentric
+    // weight): the tetrahedra of a cell do not overlap, so no other one can
+    // then hold x within the tolerance (unless their heights differ by 1e7)
+    // and the ordered search would have stopped at this one, with these
+    // weights. Otherwise (a new probe, one that crossed a face, one on a
+    // face) the ordered search.
+    const label hintFace = hint.first();
+    if
+    (
+        hintFace >= 0
+     && hintFace < mesh.nFaces()
+     && (
+            mesh.faceOwner()[hintFace] == celli
+         || (
+                mesh.isInternalFace(hintFace)
+             && mesh.faceNeighbour()[hintFace] == celli
+            )
+        )
+     && hint.second() >= 1
+     && hint.second() < mesh.faces()[hintFace].size() - 1
+    )
+    {
+        const scalar margin = 1e7*tol;
+        const tetIndices tetIs(celli, hintFace, hint.second());
+        const scalar det = tetIs.tet(mesh).pointToBarycentric(x, weights);
+        if
+        (
+            mag(det/cellVolume) > tol
+         && weights[0] > margin && weights[1] > margin
+         && weights[2] > margin && weights[3] > margin
+        )
+        {
+            vertices = tetIs.faceTriIs(mesh);
+            return;
+        }
+    }
+
     const cell& cellFaces = mesh.cells()[celli];
     for (const label facei : cellFaces)
     {
@@ -100,6 +142,7 @@ void findTetrahedron
                 if (u + tol > 0 && v + tol > 0 && w + tol > 0 && u + v + w < 1 + tol)
                 {
                     vertices = tetIs.faceTriIs(mesh);
+                    hint = labelPair(facei, tetPti);
                     return;
                 }
             }
@@ -125,6 +168,7 @@ void findTetrahedron
     }
     weights = best.tet(mesh).pointToBarycentric(x);
     vertices = best.faceTriIs(mesh);
+    hint = labelPair(best.face(), best.tetPt());
 }
 
 } // End anonymous namespace
@@ -343,9 +387,21 @@ Foam::label Foam::ekijoka::probeInterpolation::append
     const label celli
 )
 {
+    labelPair noHint(-1, -1);
+    return append(x, celli, noHint);
+}
+
+
+Foam::label Foam::ekijoka::probeInterpolation::append
+(
+    const point& x,
+    const label celli,
+    labelPair& tetHint
+)
+{
     probes_.push_back(probe{x, celli, barycentric(Zero), triFace()});
     probe& pr = probes_.back();
-    findTetrahedron(mesh_, x, celli, pr.weights, pr.vertices);
+    findTetrahedron(mesh_, x, celli, pr.weights, pr.vertices, tetHint);
     for (const label pointi : pr.vertices)
     {
         probeSlots_.append(slot(pointi));

@@ -207,6 +207,11 @@ public:
         //- Add a probe at x in cell celli; its index
         label append(const point& x, const label celli);
 
+        //- Add a probe at x in cell celli, trying first the tetrahedron
+        //  (face, base-point triangle) of tetHint, which it then holds the
+        //  probe's tetrahedron; its index
+        label append(const point& x, const label celli, labelPair& tetHint);
+
         //- The weights of the points the probes added since clear need
         //  (collective: after the probes of all ranks are added)
         void update();
