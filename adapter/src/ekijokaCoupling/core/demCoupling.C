@@ -641,7 +641,9 @@ void Foam::ekijoka::demCoupling::evolve(const Time& runTime)
             }
             cloud_.force += frameForce_;
         }
+        const std::vector<double> applied = dem_->appliedLoads();
         exchange_->send(cloud_);
+        dem_->startWithSentLoads(applied);
     }
     {
         stepTimes::scope t(times_, stepTimes::dem);

@@ -173,6 +173,76 @@ void Foam::ekijoka::liggghtsDriver::run(const long n)
 }
 
 
+double** Foam::ekijoka::liggghtsDriver::loadArray(const char* name) const
+{
+    LAMMPS_NS::Fix* fix = static_cast<LAMMPS_NS::LAMMPS*>(lmp_)->modify->find_fix_property
+    (
+        name, "property/atom", "vector", 0, 0, "ekijoka liggghtsDriver", false
+    );
+    if (!fix)
+    {
+        FatalErrorInFunction
+            << "LIGGGHTS has no per-atom " << name << " (fix couple/cfd/force "
+            << "defines it): add fix couple/cfd/force to the deck"
+            << Foam::exit(Foam::FatalError);
+    }
+    return fix->array_atom;
+}
+
+
+std::vector<double> Foam::ekijoka::liggghtsDriver::appliedLoads() const
+{
+    const int n = static_cast<LAMMPS_NS::LAMMPS*>(lmp_)->atom->nlocal;
+    double** F = loadArray("dragforce");
+    double** T = loadArray("hdtorque");
+    std::vector<double> loads(6*size_t(n));
+    for (int i = 0; i < n; ++i)
+    {
+        for (int d = 0; d < 3; ++d)
+        {
+            loads[6*i + d] = F[i][d];
+            loads[6*i + 3 + d] = T[i][d];
+        }
+    }
+    return loads;
+}
+
+
+void Foam::ekijoka::liggghtsDriver::startWithSentLoads
+(
+    const std::vector<double>& applied
+)
+{
+    // A run without set-up ("pre no") starts from the forces of the last
+    // DEM step, the old loads in them: its first half-step (velocity
+    // Verlet's v += dt/2 f/m) would take the old load, the new one acting
+    // from the second half-step on. With one DEM step per coupling step the
+    // particles then felt the mean of the last two loads, a lag that made
+    // a packed bed in a viscous pore fluid unstable (the liquefaction bed
+    // at nu 5e-4 with one DEM step per step: an IB slip of 1 m/s within
+    // 300 steps; stable with two; docs/validation.md).
+    if (!setUp_) return;
+    LAMMPS_NS::Atom* atom = static_cast<LAMMPS_NS::LAMMPS*>(lmp_)->atom;
+    double** F = loadArray("dragforce");
+    double** T = loadArray("hdtorque");
+    const int n = std::min(atom->nlocal, int(applied.size()/6));
+    for (int i = 0; i < n; ++i)
+    {
+        for (int d = 0; d < 3; ++d)
+        {
+            if (atom->f[i][d] != 0)
+            {
+                atom->f[i][d] += F[i][d] - applied[6*i + d];
+            }
+            if (atom->torque && atom->torque[i][d] != 0)
+            {
+                atom->torque[i][d] += T[i][d] - applied[6*i + 3 + d];
+            }
+        }
+    }
+}
+
+
 long Foam::ekijoka::liggghtsDriver::step() const
 {
     return static_cast<LAMMPS_NS::LAMMPS*>(lmp_)->update->ntimestep;

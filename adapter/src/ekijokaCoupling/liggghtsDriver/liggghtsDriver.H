@@ -165,6 +165,23 @@ public:
         //  over all fix rigid (0: none; collective)
         std::vector<int> rigidBodies() const;
 
+        //- fix couple/cfd/force's per-atom load array ("dragforce" or
+        //  "hdtorque"), one row per local atom (a clear error without it)
+        double** loadArray(const char* name) const;
+
+        //- The loads fix couple/cfd/force added at the last DEM step (its
+        //  arrays, 6 per local atom: force, torque), to be called before
+        //  the exchange sends new ones
+        std::vector<double> appliedLoads() const;
+
+        //- After the exchange has sent new loads: in the forces and torques
+        //  the next run starts from (those of the last DEM step), the new
+        //  loads replace those of appliedLoads, so that the run's first
+        //  half-step uses them too. A component that is exactly zero is
+        //  left as it is (held by a fix: freeze, setforce, enforce2d).
+        //  Nothing before the first run, whose set-up adds the loads sent.
+        void startWithSentLoads(const std::vector<double>& applied);
+
         //- Run one LIGGGHTS command
         void command(const std::string& line);
 

@@ -35,23 +35,6 @@ LAMMPS_NS::LAMMPS* lammps(void* handle)
     return static_cast<LAMMPS_NS::LAMMPS*>(handle);
 }
 
-//- fix couple/cfd/force's per-atom array (dragforce, hdtorque)
-double** couplingArray(void* handle, const char* name)
-{
-    LAMMPS_NS::Fix* fix = lammps(handle)->modify->find_fix_property
-    (
-        name, "property/atom", "vector", 0, 0, "ekijoka localExchange", false
-    );
-    if (!fix)
-    {
-        FatalErrorInFunction
-            << "LIGGGHTS has no per-atom " << name << " (fix couple/cfd/force "
-            << "defines it): add fix couple/cfd/force to the deck"
-            << Foam::exit(Foam::FatalError);
-    }
-    return fix->array_atom;
-}
-
 //- Bytes of the per-rank buffers, without this rank's own
 double payload(const Foam::List<Foam::List<Foam::scalar>>& bufs)
 {
@@ -271,8 +254,8 @@ void Foam::ekijoka::localExchange::send(const particleCloud& cloud)
     const label nProcs = Pstream::nProcs();
     void* lmp = dem_.handle();
     LAMMPS_NS::Atom* atom = lammps(lmp)->atom;
-    double** drag = couplingArray(lmp, "dragforce");
-    double** hdtorque = couplingArray(lmp, "hdtorque");
+    double** drag = dem_.loadArray("dragforce");
+    double** hdtorque = dem_.loadArray("hdtorque");
     const label nLocal = atom->nlocal;
     for (label i = 0; i < nLocal; ++i)
     {
