@@ -118,6 +118,25 @@ def test_saturated_bed_at_rest_stays_hydrostatic(tmp_path, foam_env):
     assert 2e3 < G.min() and G.max() < 2.2e4 and np.ptp(G) < 0.01 * G.mean()
 
 
+def test_bed_at_rest_in_a_viscous_fluid_with_one_dem_step_per_step(tmp_path, foam_env):
+    """The same bed at rest, the pore fluid 3.3 times as viscous (nu 5e-4) and the step
+    one DEM step (3.125e-5 s, at the IB's viscous number 1/16): LIGGGHTS starts each run
+    from the last DEM step's forces, and until the driver put the new load into them the
+    particles felt the mean of the last two loads; the scene's 2,000-grain bed then went
+    unstable at the floor (IB slip from 1e-3 to 1 m/s in 300 steps, the deepest pore
+    pressure swinging by thousands of pascals). Now it stays hydrostatic (r_u under 1 %)
+    and the forcing holds the grains' surfaces (slip under 1e-4 m/s after the start)."""
+    run = small_bed(tmp_path, foam_env, nu=5e-4, delta_t=3.125e-5, end_time=0.04)
+    log = (run / "log.interIbDemFoam").read_text()
+    assert "ekijoka: 1 DEM steps per coupling step" in log
+    slip = np.array([float(s) for s in re.findall(r"^ekijoka: IB slip (\S+) m/s", log, re.M)])
+    rec = _liquefaction.measure_bed(run, "loose")
+    later = rec.t >= 0.02
+    print("steps", len(slip), "largest slip after 10 ms", slip[320:].max(), "r_u\n", rec.r_u[later].T)
+    assert len(slip) >= 1200 and slip[320:].max() < 1e-4
+    assert later.sum() >= 3 and np.abs(rec.r_u[later]).max() < 0.01
+
+
 def test_a_rough_floor_stays_put_under_the_deposit(tmp_path, foam_env):
     """bedProperties' floor rough, by LIGGGHTS alone (the deposition deck, 240 grains in
     the 40 mm container, twice, ~10 s): `ekijoka grains --floor` puts a row of the same grains
