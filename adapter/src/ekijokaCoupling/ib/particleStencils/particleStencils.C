@@ -214,7 +214,13 @@ void Foam::ekijoka::particleStencils::locate()
             // probe through c is most often still in last step's cell)
             const label pc =
                 d > 0 ? locator.findCell(xProbe, probeHint_[c]) : -1;
-            if (d > 0) probeHint_[c] = pc;
+            if (d > 0)
+            {
+                // last step's tetrahedron is one of this cell's only if the
+                // probe is still in last step's cell
+                if (pc != probeHint_[c]) tetHint_[c] = labelPair(-1, -1);
+                probeHint_[c] = pc;
+            }
             probeCell_.append(pc);
             // the interpolation weights of the probe, kept until the
             // particles move (interpolationCellPoint would find them anew

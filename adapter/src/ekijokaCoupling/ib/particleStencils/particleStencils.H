@@ -117,7 +117,8 @@ class particleStencils
                                         //   update, or -1
         List<labelPair> tetHint_;       //!< per mesh cell: the
                                         //   tetrahedron (face, triangle)
-                                        //   its probe was in, or (-1, -1)
+                                        //   of probeHint_ its probe was
+                                        //   in, or (-1, -1)
         DynamicList<point> probePoint_;
 
         //- The probes this rank interpolates: its own on-rank probes (in

@@ -73,8 +73,8 @@ void syncCoupledPoints
 // the triangles of each from its base point) tried in the same order with
 // the same tolerance, the nearest one if none holds x. The same tetrahedron
 // and weights bit for bit, without the lists of tetrahedra cellPointWeight
-// allocates for every probe. hint (face, triangle) is tried first and then
-// set to the tetrahedron found.
+// allocates for every probe. hint (face, triangle), a tetrahedron of celli
+// or (-1, -1), is tried first and then set to the tetrahedron found.
 void findTetrahedron
 (
     const Foam::polyMesh& mesh,
@@ -97,24 +97,10 @@ void findTetrahedron
     // and the ordered search would have stopped at this one, with these
     // weights. Otherwise (a new probe, one that crossed a face, one on a
     // face) the ordered search.
-    const label hintFace = hint.first();
-    if
-    (
-        hintFace >= 0
-     && hintFace < mesh.nFaces()
-     && (
-            mesh.faceOwner()[hintFace] == celli
-         || (
-                mesh.isInternalFace(hintFace)
-             && mesh.faceNeighbour()[hintFace] == celli
-            )
-        )
-     && hint.second() >= 1
-     && hint.second() < mesh.faces()[hintFace].size() - 1
-    )
+    if (hint.first() >= 0)
     {
         const scalar margin = 1e7*tol;
-        const tetIndices tetIs(celli, hintFace, hint.second());
+        const tetIndices tetIs(celli, hint.first(), hint.second());
         const scalar det = tetIs.tet(mesh).pointToBarycentric(x, weights);
         if
         (

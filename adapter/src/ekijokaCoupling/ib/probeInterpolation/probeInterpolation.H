@@ -208,8 +208,8 @@ public:
         label append(const point& x, const label celli);
 
         //- Add a probe at x in cell celli, trying first the tetrahedron
-        //  (face, base-point triangle) of tetHint, which it then holds the
-        //  probe's tetrahedron; its index
+        //  (face, base-point triangle) of celli in tetHint, or none if
+        //  (-1, -1); tetHint then holds the probe's tetrahedron; its index
         label append(const point& x, const label celli, labelPair& tetHint);
 
         //- The weights of the points the probes added since clear need
