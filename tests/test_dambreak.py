@@ -167,4 +167,12 @@ def test_pointwise_relative_front_error():
     early = summarise(_FrontOnly(T, np.interp(T + 0.2, ref[:, 0], ref[:, 1])))
     assert early["shift_T"] == pytest.approx(0.2, abs=1e-9)
     assert early["shifted_max_rel"] < 1e-9 and early["shifted_rms"] < 1e-9
+    assert early["least_max_T"] == pytest.approx(0.2, abs=1e-9) and early["least_max_rel"] < 1e-9
     assert early["front_max_rel"] > 0.05    # raw, the early start shows
+    # the same curve with its first point 6 % ahead: the rms fit keeps T0 = 0.2 and reads
+    # 6 % there; the least largest error trades that point against the others, by a
+    # delay that puts the first point and the worst later one the same error apart
+    bump = np.where(T < ref[0, 0] - 0.2 + 0.3, 0.06 * ref[0, 1] * np.clip(1 - np.abs(T - ref[0, 0] + 0.2) / 0.3, 0, 1), 0)
+    first = summarise(_FrontOnly(T, np.interp(T + 0.2, ref[:, 0], ref[:, 1]) + bump))
+    assert first["shifted_max_rel"] == pytest.approx(0.06, abs=2e-3)
+    assert 0.2 < first["least_max_T"] < 0.3 and first["least_max_rel"] < 0.06 - 1e-3

@@ -146,11 +146,11 @@ def test_bench_outputs_without_the_curve(absent, tmp_path):
     from ekijoka.commands.bench_dambreak import table, write_pareto
     from ekijoka.commands.bench_settling import write_accuracy_cost
     row = dict(method="MULES", mesh="60x12", cells_per_a=4, front_rms=NAN, front_bias=NAN, front_max_rel=NAN,
-               shifted_rms=NAN, shift_T=NAN, shifted_max_rel=NAN, points=0, volume_drift=1.6e-7,
+               shifted_rms=NAN, shift_T=NAN, shifted_max_rel=NAN, least_max_rel=NAN, least_max_T=NAN, points=0, volume_drift=1.6e-7,
                alpha_min=-1.3e-17, alpha_max=1.00000003, max_courant=0.25, steps=508, end_time=0.5,
                wall_s=2.6, cpu_s=1.6, p_iterations=32501)
     t = table([row])
-    assert "nan" not in t and "| n/a | n/a | n/a |" in t and "| 1.6e-07 |" in t
+    assert "nan" not in t and "| n/a | n/a | n/a | n/a |" in t and "| 1.6e-07 |" in t
     plt = _KeepOpen()
     write_pareto(tmp_path, [row], None, plt)
     assert "nan" not in (tmp_path / "pareto.md").read_text()

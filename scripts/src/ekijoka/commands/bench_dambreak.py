@@ -56,29 +56,38 @@ def _extra(sets):
 
 
 def shifted_error(r: DamBreakRun):
-    """The front error after the best delay T0 of the simulation (within +-1): Martin &
+    """The front error after a start delay T0 of the simulation (within +-1): Martin &
     Moyce's start (the gate's release) is uncertain, and numerical fronts lead it.
-    Returns (rms [a], T0, largest |Z_sim - Z_exp| / Z_exp at that T0), T0 the one of the
-    least rms; nan without the reference curve."""
+    Returns (rms [a], T0, largest |Z_sim - Z_exp| / Z_exp at that T0) at the T0 of the
+    least rms (grid 0.01), then (largest relative error, T0) at the T0 where that largest
+    error is least (grid 0.001): whether some start delay puts every measured point within
+    a given error (issue 14's pointwise 5 %) is a question for that delay, not the rms
+    fit's; nan without the reference curve."""
     from ..bench.dambreak import A, T_SCALE
     ref = reference()
     if ref is None:
-        return (float("nan"), float("nan"), float("nan"))
+        return (float("nan"),) * 5
     tf = r.front()
     T, Z = tf[:, 0] * T_SCALE, tf[:, 1] / A
+
+    def errors(t0):
+        keep = ref[:, 0] - t0 <= T[-1]
+        return np.interp(ref[keep, 0] - t0, T, Z, left=1.0) - ref[keep, 1], ref[keep, 1]
+
     best = (float("inf"), 0.0, float("nan"))
     for t0 in np.linspace(-1, 1, 201):
-        keep = ref[:, 0] - t0 <= T[-1]
-        dz = np.interp(ref[keep, 0] - t0, T, Z, left=1.0) - ref[keep, 1]
+        dz, z = errors(t0)
         rms = float(np.sqrt(np.mean(dz ** 2)))
         if rms < best[0]:
-            best = (rms, float(t0), float(np.max(np.abs(dz) / ref[keep, 1])))
-    return best
+            best = (rms, float(t0), float(np.max(np.abs(dz) / z)))
+    minimax = min((float(np.max(np.abs(dz) / z)), float(t0))
+                  for t0 in np.linspace(-1, 1, 2001) for dz, z in [errors(t0)])
+    return best + minimax
 
 
 def summarise(r: DamBreakRun, label=""):
     err = r.front_error()
-    shifted, t0, shifted_rel = shifted_error(r)
+    shifted, t0, shifted_rel, least_max_rel, least_max_T = shifted_error(r)
     vol = r.volume()
     bounds = r.alpha_bounds()
     dz = err[:, 2] - err[:, 1]    # no rows without the reference: nan
@@ -88,6 +97,7 @@ def summarise(r: DamBreakRun, label=""):
                 # the largest pointwise |Z_sim - Z_exp| / Z_exp (the 5 % goal of issue 14)
                 front_max_rel=float(np.max(np.abs(dz) / err[:, 1])) if len(dz) else np.nan,
                 shifted_rms=shifted, shift_T=t0, shifted_max_rel=shifted_rel,
+                least_max_rel=least_max_rel, least_max_T=least_max_T,
                 points=len(err), volume_drift=float(np.max(np.abs(vol[:, 1] / vol[0, 1] - 1))),
                 alpha_min=float(bounds[:, 1].min()), alpha_max=float(bounds[:, 2].max()),
                 max_courant=r.max_courant(), steps=r.steps(), end_time=r.end_time(), wall_s=r.wall,
@@ -106,17 +116,24 @@ def pct(x):
     return " %" if np.isfinite(x) else ""
 
 
+def least(r):
+    """The least largest relative error over the start delays, with its delay: '4.7 % (+0.296)'."""
+    v, t0 = r.get("least_max_rel", float("nan")), r.get("least_max_T", float("nan"))
+    return f"{num(100 * v, '.1f')}{pct(v)} ({num(t0, '+.3f')})" if np.isfinite(v) else "n/a"
+
+
 def table(rows):
     lines = ["| method | mesh | cells/a | front error rms [a] | front bias [a] | largest relative error | "
              "rms after delay [a] | delay T0 | largest relative error after delay | "
+             "least largest relative error over the delays (its T0) | "
              "volume drift | alpha min | alpha max − 1 | max Courant | steps | p_rgh iterations | wall time [s] | "
-             "CPU time [s] |", "|---" * 17 + "|"]
+             "CPU time [s] |", "|---" * 18 + "|"]
     # the front's measures are nan without the reference curve: n/a
     lines += [f"| {r['method']} | {r['mesh']} | {r['cells_per_a']} | {num(r['front_rms'], '.3f')} | "
               f"{num(r['front_bias'], '+.3f')} | {num(100 * r['front_max_rel'], '.1f')}{pct(r['front_max_rel'])} | "
               f"{num(r['shifted_rms'], '.3f')} | "
               f"{num(r['shift_T'], '+.2f')} | {num(100 * r['shifted_max_rel'], '.1f')}{pct(r['shifted_max_rel'])} | "
-              f"{r['volume_drift']:.1e} | {r['alpha_min']:.1e} | "
+              f"{least(r)} | {r['volume_drift']:.1e} | {r['alpha_min']:.1e} | "
               f"{r['alpha_max'] - 1:+.1e} | {r['max_courant']:.2f} | {r['steps']} | {r['p_iterations']} | "
               f"{r['wall_s']:.1f} | {r['cpu_s']:.1f} |" for r in rows]
     return "\n".join(lines) + "\n"
