@@ -192,6 +192,8 @@ double** Foam::ekijoka::liggghtsDriver::loadArray(const char* name) const
 
 std::vector<double> Foam::ekijoka::liggghtsDriver::appliedLoads() const
 {
+    // before the first run there is nothing to replace (startWithSentLoads)
+    if (!setUp_) return {};
     const int n = static_cast<LAMMPS_NS::LAMMPS*>(lmp_)->atom->nlocal;
     double** F = loadArray("dragforce");
     double** T = loadArray("hdtorque");
