@@ -84,12 +84,13 @@ label settings
 """ + walls + DECK_FOOTER
 
 
-def tank(root, end, xs=CLEAR, guess="extrapolate"):
+def tank(root, end, xs=CLEAR, guess="extrapolate", lag="ignore"):
     props = 'deck "DEM/in.liggghts";\nimmersedBoundary { virtualMass 1.5; referenceDensity 1000; }\n'
     return BoxCase(root, hi=(W, H, T), cells=(*N, 1), g=(0.0, -9.81, 0.0), empty_z=True, sigma=0.0,
                    deck=restart_deck(xs), dem_properties=props, end_time=end, write_interval=0.02,
                    delta_t=1e-3, decomposition=(2, 1, 1),
-                   pimple_controls=f"pressureGuess {guess};").write()   # extrapolate: p_rgh_0 carries it
+                   # extrapolate: p_rgh_0 carries it; splittingLag return: ibSplittingLag
+                   pimple_controls=f"pressureGuess {guess}; splittingLag {lag};").write()
 
 
 def continue_to(case, end, env, nprocs):
@@ -112,20 +113,23 @@ def relative(a, b):
     return float(np.max(np.abs(a - b)) / np.max(np.abs(b)))
 
 
-@pytest.mark.parametrize("nprocs, xs, tol, guess", [(1, CLEAR, 1e-10, "extrapolate"),
-                                                    (2, CLEAR, 1e-10, "extrapolate"),
-                                                    (2, CUT, 1e-10, "extrapolate"),
-                                                    (1, CLEAR, 1e-10, "previous")],
-                         ids=["1rank", "2ranks", "2ranks-cut", "1rank-previous-guess"])
+@pytest.mark.parametrize("nprocs, xs, tol, guess, lag", [(1, CLEAR, 1e-10, "extrapolate", "ignore"),
+                                                         (2, CLEAR, 1e-10, "extrapolate", "ignore"),
+                                                         (2, CUT, 1e-10, "extrapolate", "ignore"),
+                                                         (1, CLEAR, 1e-10, "previous", "ignore"),
+                                                         (2, CUT, 1e-10, "previous", "return")],
+                         ids=["1rank", "2ranks", "2ranks-cut", "1rank-previous-guess",
+                              "2ranks-cut-splitting-lag"])
 def test_stopped_and_restarted_run_continues_like_the_unstopped_one(tmp_path, foam_env, nprocs, xs,
-                                                                     tol, guess):
+                                                                     tol, guess, lag):
     """Positions 20 steps after the restart to 1e-10 relative on 1 and 2 ranks, also with a
     particle across the processor boundary (measured 4e-14 and 7e-14; that one was 5e-7
     before the coupling state was written at 17 digits and the cell search changed), with
-    the extrapolated first pressure guess (p_rgh_0 carries it) and without."""
-    full = tank(tmp_path / "full", END, xs, guess)
+    the extrapolated first pressure guess (p_rgh_0 carries it) and without, and with the
+    last corrector's splitting momentum given back (ibSplittingLag carries it)."""
+    full = tank(tmp_path / "full", END, xs, guess, lag)
     run_solver(full.root, foam_env, nprocs=nprocs)
-    part = tank(tmp_path / "part", STOP, xs, guess)
+    part = tank(tmp_path / "part", STOP, xs, guess, lag)
     run_solver(part.root, foam_env, nprocs=nprocs)
     proc = continue_to(part, END, foam_env, nprocs)
     assert "ekijoka: restart from t = 0.04" in proc.stdout

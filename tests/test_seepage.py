@@ -61,14 +61,34 @@ def shrink(case):
     cd.write_text(re.sub(r"\nwriteInterval\s+[^;]+;", "\nwriteInterval 0.5;", text))
 
 
-@pytest.fixture(scope="module")
-def small_bed(tmp_path_factory, foam_env):
-    case = clone_case("upwardSeepage2D", tmp_path_factory.mktemp("seepage") / "bed")
+def small_bed_case(root, foam_env, correctors=None):
+    """The small bed run to its end (the shipped PIMPLE settings, or nCorrectors set)."""
+    case = clone_case("upwardSeepage2D", root)
     shrink(case)
+    if correctors is not None:
+        fv = case / "system/fvSolution"
+        text, n = re.subn(r"\n(\s*)nCorrectors\s+\d+;", rf"\n\g<1>nCorrectors {correctors};", fv.read_text())
+        assert n == 1
+        fv.write_text(text)
     shutil.copytree(case / "0.orig", case / "0")
     run(["blockMesh"], case, foam_env)
     run(["pimpleIbDemFoam"], case, foam_env, timeout=600)
     return case
+
+
+@pytest.fixture(scope="module")
+def small_bed(tmp_path_factory, foam_env):
+    return small_bed_case(tmp_path_factory.mktemp("seepage") / "bed", foam_env)
+
+
+def weight_balance(info):
+    """The pressure drop and the floor's share less the lid's, of W'/A, from AVERAGE_FROM
+    (the flow held there: no acceleration of the liquid column)."""
+    t, dp = info["t_f"], info["dp"]
+    tw, floor_share, lid_share = info["walls"]
+    keep = tw >= AVERAGE_FROM
+    return float(dp[t >= AVERAGE_FROM].mean() / info["weight"]
+                 + floor_share[keep].mean() + lid_share[keep].mean())
 
 
 def test_fluidized_bed_carries_its_buoyant_weight(small_bed):
@@ -187,3 +207,19 @@ def test_the_analysis_pieces_on_made_up_data(tmp_path):
     t, v, header = seepage.read_function_object(tmp_path, "inletFlux")
     assert list(t) == [0.1, 0.2, 0.3, 0.4] and list(v) == [1.0, 2.0, 3.0, 4.0]
     assert seepage.header_value(header, "Area") == 1e-4
+
+
+def test_balance_does_not_move_with_the_correctors(small_bed, tmp_path, foam_env):
+    """PIMPLE splittingLag return (the shipped case; splittingLag.H): the momentum PISO's
+    last corrector leaves out goes back to the liquid in the next step, so the liquid's
+    pressure drop against what the grains' loads and the walls carry does not depend on
+    the number of correctors. Measured on this bed (2026-12-25, dp + floor - lid of W'/A):
+    with return 1.0208 (2 correctors) and 1.0252 (3); with ignore, interFoam's PISO,
+    1.0218 and 1.0551, the 3 correctors' splitting momentum +3 % of the bed's weight. The
+    two runs part ways (a chaotic bed), so 1.5 % is their scatter with room, half of what
+    ignore moves."""
+    three = small_bed_case(tmp_path / "bed3", foam_env, correctors=3)
+    b2 = weight_balance(seepage.measure(small_bed))
+    b3 = weight_balance(seepage.measure(three))
+    print(f"dp + floor - lid of W'/A: 2 correctors {b2:.4f}, 3 correctors {b3:.4f}")
+    assert abs(b3 - b2) < 0.015

@@ -50,6 +50,7 @@ Usage
 #include "CorrectPhi.H"
 #include "fvcSmooth.H"
 #include "demCoupling.H"
+#include "splittingLag.H"
 #include "inputError.H"
 #include "vofAdvection.H"
 

@@ -26,6 +26,12 @@
     if (ib.active())
     {
         ekijoka::stepTimes::scope tIb(coupling.times(), ekijoka::stepTimes::ib);
+        splitLag.addTo
+        (
+            HbyA, rAU(), UEqn,
+            pimple.firstIter() && pimple.corrPISO() == 1,
+            pimple.finalIter() && pimple.corrPISO() == pimple.nCorrPISO()
+        );
         ib.addForcing(HbyA, rAU());
     }
     surfaceScalarField phiHbyA
@@ -86,6 +92,7 @@
             {
                 ekijoka::stepTimes::scope tIb(coupling.times(), ekijoka::stepTimes::ib);
                 ib.correct(U, rAU(), pimple.finalInnerIter());
+                splitLag.update(UEqn);
             }
         }
     }

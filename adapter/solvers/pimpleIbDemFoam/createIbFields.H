@@ -28,3 +28,10 @@ if (scene.immersedBoundary())
     );
 }
 auto rhoIb = [&]() -> const volScalarField& { return rhoIbPtr(); };
+
+// the last corrector's splitting momentum, given back next step when
+// PIMPLE { splittingLag return; } (splittingLag.H)
+ekijoka::splittingLag splitLag
+(
+    mesh, pimple.dict(), scene.immersedBoundary(), dimVelocity/dimTime   // H's dimensions
+);

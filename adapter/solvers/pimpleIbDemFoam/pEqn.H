@@ -10,6 +10,12 @@ if (ib.active())
 {
     ekijoka::stepTimes::scope tIb(coupling.times(), ekijoka::stepTimes::ib);
     ibRAU = rAU/rhoIb();
+    splitLag.addTo
+    (
+        HbyA, rAU, UEqn,
+        pimple.firstIter() && pimple.corrPISO() == 1,
+        pimple.finalIter() && pimple.corrPISO() == pimple.nCorrPISO()
+    );
     ib.addForcing(HbyA, ibRAU());
 }
 surfaceScalarField phiHbyA
@@ -38,7 +44,7 @@ if (pimple.consistent())
     HbyA -= (rAU - rAtU())*fvc::grad(p);
 }
 
-if (pimple.nCorrPISO() <= 1)
+if (pimple.nCorrPISO() <= 1 && !splitLag.on())
 {
     tUEqn.clear();
 }
@@ -82,6 +88,7 @@ if (ib.active())
 {
     ekijoka::stepTimes::scope tIb(coupling.times(), ekijoka::stepTimes::ib);
     ib.correct(U, ibRAU(), finalCorrector);
+    splitLag.update(UEqn);
 }
 
 // Correct Uf if the mesh is moving

@@ -38,6 +38,7 @@ Usage
 #include "CorrectPhi.H"
 #include "fvOptions.H"
 #include "demCoupling.H"
+#include "splittingLag.H"
 #include "dictionaryChecks.H"
 
 int main(int argc, char *argv[])

@@ -99,6 +99,7 @@ class Column:
     c: float            # fluidRadiusRatio (2D)
     area: float         # the inlet's area [m^2] (2D: width x thickness)
     thickness: float    # 2D: the mesh's thickness [m]
+    length: float = 0.0  # the liquid column from inlet to outlet [m] (the mesh along up)
 
 
 def read_column(case: Path) -> Column:
@@ -120,12 +121,14 @@ def read_column(case: Path) -> Column:
     boundary = (case / "constant/polyMesh/boundary")
     two_d = boundary.is_file() and any(p.get("type") == "empty" for _, p in FoamFile(boundary)[None])
     area = header_value(read_function_object(case, "inletFlux")[2], "Area")
-    thickness = 0.0
-    if two_d:
-        pts = FoamFile(case / "constant/polyMesh/points")[None]
-        z = np.asarray(pts, dtype=float)[:, 2]
-        thickness = float(z.max() - z.min())
-    return Column(nu, rho, up, g_sign, two_d, c if two_d else 1.0, area, thickness)
+    thickness, length = 0.0, 0.0
+    points = case / "constant/polyMesh/points"
+    if points.is_file():
+        pts = np.asarray(FoamFile(points)[None], dtype=float)
+        length = float(pts[:, up].max() - pts[:, up].min())
+        if two_d:
+            thickness = float(pts[:, 2].max() - pts[:, 2].min())
+    return Column(nu, rho, up, g_sign, two_d, c if two_d else 1.0, area, thickness, length)
 
 
 def grain_volume_seen(col: Column, radius):
@@ -348,6 +351,10 @@ def goals(table, info):
                plateau_sd=plateau_sd, n_plateau=len(fluid), u_mf=u_mf, height_mf=height_mf, n_mf=n_mf,
                i_onset=i_onset, i_c=i_c, k_darcy=mu * height0 / slope,
                re_mf=u_mf * d / col.nu)
+    # the pressure that accelerates the liquid column while the inflow ramps (rho L dU/dt:
+    # the superficial velocity is the same through every section), as a share of W'/A
+    accel = rho * col.length * np.gradient(u, t) / weight if len(t) > 1 else np.zeros_like(t)
+    out["accel_plateau"] = float(accel[fluid].mean())
     # the walls' shares of W' over the same rows (DEM/wallLoads.dat; nan without it)
     floor_share, lid_share = table[:, 6], table[:, 7]
     for name, sel in (("plateau", fluid), ("onset", just), ("hold", hold)):
@@ -442,8 +449,11 @@ def summary(info):
                      f"floor carries {100 * i['floor_plateau']:.2f} % of W' over the plateau rows "
                      f"({100 * i['floor_onset']:.2f} % from U_mf to 1.15 U_mf, {100 * i['floor_hold']:.2f} % at "
                      f"{i['u_hold'] * 1e3:.3g} mm/s held), the lid pushes down {100 * i['lid_plateau']:.2f} %; plateau + floor - lid "
-                     f"= {i['plateau'] / i['weight'] + i['floor_plateau'] - i['lid_plateau']:.4f} of W'/A (the rest: the "
-                     "grains' inertia and the liquid's).")
+                     f"= {i['plateau'] / i['weight'] + i['floor_plateau'] - i['lid_plateau']:.4f} of W'/A, of which the "
+                     f"liquid column's acceleration while the inflow ramps, rho L dU/dt, is "
+                     f"{100 * i['accel_plateau']:.2f} % (L = {i['col'].length * 1e3:.4g} mm); less it "
+                     f"{i['plateau'] / i['weight'] + i['floor_plateau'] - i['lid_plateau'] - i['accel_plateau']:.4f} "
+                     "(the rest: the grains' inertia and the liquid's).")
     if "expansion" in i:
         e = i["expansion"]
         lines.append(f"Richardson-Zaki: u_t = {e['u_t'] * 1e3:.4g} mm/s (Schiller-Naumann), exponent "
