@@ -30,9 +30,9 @@ def shrink(case):
     """upwardSeepage2D made small: its mesh, inflow and deck."""
     bm = case / "system/blockMeshDict"
     text = bm.read_text()
-    text = text.replace("(0 0 0) (78 0 0) (78 32 0) (0 32 0)", "(0 0 0) (24 0 0) (24 24 0) (0 24 0)")
-    text = text.replace("(0 0 2.5) (78 0 2.5) (78 32 2.5) (0 32 2.5)", "(0 0 2.5) (24 0 2.5) (24 24 2.5) (0 24 2.5)")
-    text = text.replace("(156 64 1)", "(48 48 1)")
+    text = text.replace("(0 0 0) (78 0 0) (78 64 0) (0 64 0)", "(0 0 0) (24 0 0) (24 24 0) (0 24 0)")
+    text = text.replace("(0 0 2.5) (78 0 2.5) (78 64 2.5) (0 64 2.5)", "(0 0 2.5) (24 0 2.5) (24 24 2.5) (0 24 2.5)")
+    text = text.replace("(156 128 1)", "(48 48 1)")
     bm.write_text(text)
     u = case / "0.orig/U"
     text = u.read_text()
@@ -41,9 +41,9 @@ def shrink(case):
     u.write_text(text[:start] + f"table ((0 (0 0 0)) (0.1 (0 {U_IN!r} 0)) (100 (0 {U_IN!r} 0)));" + text[stop:])
     deck = case / "DEM/in.liggghts"
     text = deck.read_text()
-    for old, new in [("region          strip block 0 0.078 0 0.032 0 0.0025 units box",
+    for old, new in [("region          strip block 0 0.078 0 0.064 0 0.0025 units box",
                       "region          strip block 0 0.024 0 0.024 0 0.0025 units box"),
-                     ("variable        lidAt equal 0.031", f"variable        lidAt equal {LID!r}")]:
+                     ("variable        lidAt equal 0.063", f"variable        lidAt equal {LID!r}")]:
         assert old in text, old
         text = text.replace(old, new)
     deck.write_text(text)
