@@ -293,3 +293,11 @@ def test_unknown_pressure_guess(tmp_path, foam_env, single_phase):
              **({"cells": (28, 28, 28)} if single_phase else {}))
     expect_error(c, foam_env, "system/fvSolution", "PIMPLE.pressureGuess", "linear", "extrapolate",
                  solver="pimpleIbDemFoam" if single_phase else "interIbDemFoam")
+
+
+@pytest.mark.parametrize("single_phase", [False, True], ids=["interIbDemFoam", "pimpleIbDemFoam"])
+def test_unknown_splitting_lag(tmp_path, foam_env, single_phase):
+    c = case(tmp_path, pimple_controls="splittingLag keep;", single_phase=single_phase,
+             **({"cells": (28, 28, 28)} if single_phase else {}))
+    expect_error(c, foam_env, "system/fvSolution", "PIMPLE.splittingLag", "keep", "return",
+                 solver="pimpleIbDemFoam" if single_phase else "interIbDemFoam")
