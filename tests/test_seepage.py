@@ -132,11 +132,12 @@ def test_fluidized_bed_carries_its_buoyant_weight(small_bed):
     tw, floor_share, lid_share = walls
     keep = tw >= AVERAGE_FROM
     floor_mean, lid_mean = float(floor_share[keep].mean()), float(-lid_share[keep].mean())
+    balance = weight_balance(info)
     print(f"walls from {AVERAGE_FROM} s: floor {100 * floor_mean:.2f} % of W', lid {100 * lid_mean:.2f} %; "
-          f"dp + floor - lid = {mean / weight + floor_mean - lid_mean:.4f} of W'/A")
+          f"dp + floor - lid = {balance:.4f} of W'/A")
     assert lid_mean == 0                          # the lid is never touched (top, above)
     assert 0 <= floor_mean < 0.04                 # a bed afloat, not resting
-    assert abs(mean / weight + floor_mean - lid_mean - 1) < 0.04
+    assert abs(balance - 1) < 0.04
 
 
 @pytest.fixture(scope="module")

@@ -49,7 +49,6 @@ namespace ekijoka
 
 class splittingLag
 {
-    const fvMesh& mesh_;
     const bool on_;
     autoPtr<volVectorField> lag_;       //!< E of the last finished step
     autoPtr<volVectorField> given_;     //!< what this step gives back
@@ -84,7 +83,6 @@ public:
         const dimensionSet& dims
     )
     :
-        mesh_(mesh),
         on_(read(pimpleDict) && ib)
     {
         if (on_)
@@ -95,10 +93,10 @@ public:
                 (
                     IOobject
                     (
-                        "ibSplittingLag", mesh_.time().timeName(), mesh_,
+                        "ibSplittingLag", mesh.time().timeName(), mesh,
                         IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE
                     ),
-                    mesh_,
+                    mesh,
                     dimensioned<vector>(dims, Zero)
                 )
             );
