@@ -38,6 +38,33 @@ def test_simple_cubic_permeability_against_zick_homsy(simple_cubic_cell, foam_en
     assert abs(r.ib_force_ratio - 1) < 0.015
 
 
+def test_measured_stage_runs_at_the_asked_viscous_number():
+    """--viscous-number sets nu dt / h^2 of the measured (second) stage, the first stays
+    at STAGES[0], and LIGGGHTS's step divides both (a step under DEM_STEP h^2/nu takes a
+    DEM step of its own): no run, a dense bed's K depends on this number
+    (docs/validation.md, random bed: the time step)."""
+    cell = pm.unit_cell("sc", 0.125, 8)
+    viscous_time = cell.h ** 2 / pm.NU
+    for vn in (0.005, pm.VISCOUS_NUMBER, 0.2):
+        cell.viscous_number = vn
+        first, measured = pm.time_steps(cell)
+        dem = pm.dem_step(cell)
+        assert first == pytest.approx(pm.STAGES[0] * viscous_time, rel=1e-9)
+        assert measured == pytest.approx(vn * viscous_time, rel=1e-9)
+        for dt in (first, measured):
+            assert dt / dem == pytest.approx(round(dt / dem), abs=1e-6)
+
+
+@pytest.mark.parametrize("vn", ["0", "0.7"])
+def test_viscous_number_outside_its_range_is_refused(vn, tmp_path, capsys):
+    """One line naming the option and its range, exit 1, before any run."""
+    from ekijoka import cli
+
+    assert cli.main(["bench-permeability", str(tmp_path / "out"), "--viscous-number", vn]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--viscous-number" in err[0] and "(0, 0.5]" in err[0]
+
+
 @pytest.fixture(scope="module")
 def random_bed(tmp_path_factory, foam_env):
     """A random bed of 100 spheres at solid fraction 0.4, poured by LIGGGHTS into a

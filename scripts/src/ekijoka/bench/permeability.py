@@ -97,8 +97,14 @@ N_OUTER, N_CORRECTORS = 1, 3
 # correction then misses makes F_IB / rho G V 0.97 at 0.1, 0.991 at 0.05, 0.9985 at
 # 0.02 on sc phi 0.125 d/h 8, and K 4.25, 4.122, 4.117); a first stage at 0.5 brings the
 # flow near its steady state in few steps, the second takes it to the small step's
+# In a dense bed at coarse resolution the dependence is strong and of the other sign:
+# the random bed at phi 0.55, d/h 4, reads K 37.0, 43.5, 53.5, 65.3 and 81.9 at 0.2, 0.05,
+# 0.02, 0.01 and 0.005 (no limit in sight); at d/h 8 the same bed moves far less
+# (--viscous-number, docs/validation.md, random bed: the time step). The benchmark's
+# numbers are those of the second stage's step, VISCOUS_NUMBER, unless asked otherwise.
 STAGES = (0.5, 0.05)
-DEM_STEP = 0.01      # [h^2/nu]: every stage a whole number of DEM steps
+VISCOUS_NUMBER = STAGES[1]
+DEM_STEP = 0.01      # [h^2/nu]: every stage a whole number of DEM steps (at most the last stage's)
 MAX_STEPS = 20000
 STEADY = 2e-5        # steady: the mean G of WINDOW steps moved by less than this (relative)
 WINDOW = 10
@@ -242,6 +248,7 @@ class UnitCell:
     radius: float = D / 2       # the radius the fluid sees [m]
     radius_ratio: float = 1.0   # fluidRadiusRatio (2D)
     u_bar: float = U_BAR        # the superficial velocity prescribed [m/s]
+    viscous_number: float = VISCOUS_NUMBER  # nu dt / h^2 of the last stage, the one measured
     seed: int = 0               # random: the pour's seed (0: not poured yet)
     # per-particle radii the fluid sees [m] (a bed's sample; radius is then their mean);
     # None: every particle has `radius`
@@ -389,16 +396,18 @@ PATCHES = (("left", "right", "(0 4 7 3)", "(1 2 6 5)"), ("bottom", "top", "(0 1 
 
 
 def dem_step(cell):
-    """LIGGGHTS's step [s]: DEM_STEP h^2/nu, or the Courant limit of the inertial runs."""
-    return min(DEM_STEP * cell.h ** 2 / NU, COURANT * cell.h / cell.u_bar)
+    """LIGGGHTS's step [s]: DEM_STEP h^2/nu (or the last stage's, if smaller), or the
+    Courant limit of the inertial runs."""
+    return min(min(DEM_STEP, cell.viscous_number) * cell.h ** 2 / NU, COURANT * cell.h / cell.u_bar)
 
 
 def time_steps(cell):
-    """The time step of each stage [s] (STAGES, in viscous times h^2/nu of a cell; at most
-    COURANT h / U), a whole number of DEM steps."""
+    """The time step of each stage [s] (STAGES[0], then the cell's viscous number, in
+    viscous times h^2/nu of a cell; at most COURANT h / U), a whole number of DEM steps."""
     dem = dem_step(cell)
     limit = COURANT * cell.h / cell.u_bar
-    return [max(1, math.floor(min(f * cell.h ** 2 / NU, limit) / dem + 1e-9)) * dem for f in STAGES]
+    return [max(1, math.floor(min(f * cell.h ** 2 / NU, limit) / dem + 1e-9)) * dem
+            for f in (STAGES[0], cell.viscous_number)]
 
 
 def write_case(cell: UnitCell, root, ib=""):
@@ -930,9 +939,12 @@ def observed_orders(rows):
     when either is missing)."""
     for r in rows:
         r["order"] = float("nan")
-    keys = {(r["array"], r["phi"], r.get("re", 0.0)) for r in rows}
+    def key_of(r):      # an order in d/h is one of a fixed flow and a fixed nu dt / h^2
+        return r["array"], r["phi"], r.get("re", 0.0), r.get("viscous_number", VISCOUS_NUMBER)
+
+    keys = {key_of(r) for r in rows}
     for key in keys:
-        sel = sorted((r for r in rows if (r["array"], r["phi"], r.get("re", 0.0)) == key and np.isfinite(r["error"])),
+        sel = sorted((r for r in rows if key_of(r) == key and np.isfinite(r["error"])),
                      key=lambda r: r["d_over_h"])
         for a, b in zip(sel, sel[1:]):
             if a["error"] != 0 and b["error"] != 0 and a["d_over_h"] != b["d_over_h"]:
@@ -942,13 +954,13 @@ def observed_orders(rows):
 
 def order_fits(rows):
     """{(array, phi): (order, d/h range)}: the least-squares slope of -ln|error| against
-    ln(d/h) over all resolutions of one array and solid fraction (three or more, errors
-    of one sign; otherwise nan)."""
+    ln(d/h) over all resolutions of one array and solid fraction at the benchmark's
+    nu dt / h^2 (three or more, errors of one sign; otherwise nan)."""
     out = {}
     for key in dict.fromkeys((r["array"], r["phi"]) for r in rows):
         # Stokes rows only (an order in d/h is one of a fixed flow: --re rows apart)
         sel = [r for r in rows if (r["array"], r["phi"]) == key and np.isfinite(r["error"]) and r["error"] != 0
-               and r.get("re", 0.0) < RE_STOKES]
+               and r.get("re", 0.0) < RE_STOKES and r.get("viscous_number", VISCOUS_NUMBER) == VISCOUS_NUMBER]
         res = [r["d_over_h"] for r in sel]
         if len(sel) < 3 or len({np.sign(r["error"]) for r in sel}) > 1:
             out[key] = (float("nan"), (min(res, default=float("nan")), max(res, default=float("nan"))))

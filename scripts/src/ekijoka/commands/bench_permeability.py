@@ -28,6 +28,7 @@ K (the csv's header line says which):
 Writes OUTDIR/permeability.csv (array, phi, d_over_h, K, reference, error, order, ...),
 OUTDIR/permeability.md (the table) and OUTDIR/permeability.png (K against phi with the
 references; the error against d/h with its order). The cases stay in OUTDIR/cases/."""
+import copy
 import csv
 import time
 from pathlib import Path
@@ -46,7 +47,7 @@ K_DEFINITION = {"sc": "K = F/(6 pi mu a U) (Zick & Homsy); F includes the mean-g
                 "vertical; phi_bed: the bed's own solid fraction in the window)"}
 FIELDS = ["array", "phi", "d_over_h", "K", "reference", "error", "order", "reference_name", "cells",
           "clearance_cells", "ib_force_ratio", "gradient", "superficial_velocity", "steps", "steady",
-          "wall_s", "note", "re", "spheres", "min_gap", "darcy_k", "K_van_der_hoef", "K_hill_koch_ladd",
+          "wall_s", "note", "re", "viscous_number", "spheres", "min_gap", "darcy_k", "K_van_der_hoef", "K_hill_koch_ladd",
           "K_kozeny_carman", "K_ergun", "K_beetstra"]
 TEXT_FIELDS = ("array", "reference_name", "note", "steady")
 SAMPLE_FIELDS = ["phi_bed", "dropped", "K_gebart_hex", "K_gebart_square"]     # sample2d rows only
@@ -85,6 +86,10 @@ def add_parser(sub):
     p.add_argument("--seams", choices=pm.SEAMS, default="disks",
                    help="sample2d: a grain at a seam gives way when its fluid disk overlaps an image's (disks, "
                    "default) or its DEM sphere overlaps one more than the bed's contacts do (contact)")
+    p.add_argument("--viscous-number", nargs="+", type=float, default=[pm.VISCOUS_NUMBER], metavar="VN",
+                   help="nu dt / h^2 of the measured stage (default %g; a first stage at %g brings the flow near "
+                   "its steady state): in a dense bed at coarse resolution K depends on it"
+                   % (pm.VISCOUS_NUMBER, pm.STAGES[0]))
     p.add_argument("--ib", default="", help='extra immersedBoundary entries, e.g. "forcingBand 0.4;"')
     p.add_argument("-np", "--np", type=int, default=1, help="MPI ranks (default 1)")
     p.add_argument("--reuse", action="store_true", help="read OUTDIR/permeability.csv's rows instead of running "
@@ -97,7 +102,7 @@ def _row(cell, result=None, note="", sample=None):
     nan = float("nan")
     three_d = cell.dims == 3
     gap = pm.min_distance(cell.centres, cell.lengths) / (2 * cell.radius) - 1 if len(cell.centres) > 1 else nan
-    return dict(re=cell.re, spheres=len(cell.centres), min_gap=gap,
+    return dict(re=cell.re, viscous_number=cell.viscous_number, spheres=len(cell.centres), min_gap=gap,
                 darcy_k=pm.NU * result.superficial / result.gradient if result and (three_d or sample) else nan,
                 K_van_der_hoef=pm.van_der_hoef(cell.phi) if three_d else nan,
                 K_hill_koch_ladd=pm.hill_koch_ladd(cell.phi) if three_d else nan,
@@ -130,6 +135,8 @@ def _previous(out):
                 r[k] = float(r.get(k) or "nan")
         if not np.isfinite(r["re"]):        # a csv from before --re: Stokes flow
             r["re"] = pm.U_BAR * pm.D / pm.NU
+        if not np.isfinite(r["viscous_number"]):    # from before --viscous-number
+            r["viscous_number"] = pm.VISCOUS_NUMBER
         r["steady"] = r["steady"] == "True"
         # the references as the code has them now
         r["reference"], r["reference_name"] = pm.reference(r["array"], r["phi"], r["re"])
@@ -139,11 +146,30 @@ def _previous(out):
                      K_beetstra=pm.beetstra(r["phi"], r["re"]))
         r["error"] = r["K"] / r["reference"] - 1 if np.isfinite(r["reference"]) else float("nan")
         if np.isfinite(r["K"]):     # a case not run then is run now
-            rows[(r["array"], round(r["phi"], 6), round(r["d_over_h"], 3), round(r["re"], 6))] = r
+            rows[_key(r["array"], r["phi"], r["d_over_h"], r["re"], r["viscous_number"])] = r
     return rows
 
 
+def _key(array, phi, d_over_h, re, viscous_number):
+    """A row's identity for --reuse."""
+    return array, round(phi, 6), round(d_over_h, 3), round(re, 6), round(viscous_number, 6)
+
+
 def _cases(args):
+    """(cell, case name, the bed's sample or None) of every case asked for, at every
+    --viscous-number."""
+    for vn in args.viscous_number:
+        if not 0 < vn <= pm.STAGES[0]:
+            raise EkijokaError(f"--viscous-number {vn:g}: nu dt / h^2 must lie in (0, {pm.STAGES[0]:g}]")
+    for cell, tag, sample in _cells(args):
+        for vn in args.viscous_number:
+            if len(args.viscous_number) > 1:
+                cell = copy.copy(cell)
+            cell.viscous_number = vn
+            yield cell, tag + ("" if vn == pm.VISCOUS_NUMBER else f"_vn{vn:g}"), sample
+
+
+def _cells(args):
     """(cell, case name, the bed's sample or None) of every case asked for."""
     for array in args.array:
         if array == "sample2d":
@@ -181,7 +207,7 @@ def run(args):
     for cell, tag, sample in list(_cases(args)):
         array, phi = cell.array, cell.phi
         source = sample.source if sample else ""
-        key = (array, round(phi, 6), round(cell.d_over_h, 3), round(cell.re, 6))
+        key = _key(array, phi, cell.d_over_h, cell.re, cell.viscous_number)
         if key in previous:
             rows.append(previous.pop(key))
             continue
@@ -215,7 +241,8 @@ def run(args):
         note = "" if result.steady else "not steady at the end of the run"
         rows.append(_row(cell, result, "; ".join(filter(None, [source, note])), sample=sample))
         r = rows[-1]
-        print(f"ekijoka: {array} phi {phi:g} d/h {r['d_over_h']:.2f} Re {r['re']:.3g}: K {r['K']:.4g}, "
+        print(f"ekijoka: {array} phi {phi:g} d/h {r['d_over_h']:.2f} Re {r['re']:.3g} "
+              f"nu dt/h^2 {r['viscous_number']:g}: K {r['K']:.4g}, "
               f"{r['reference_name']} {r['reference']:.4g}, error {100 * r['error']:+.2f} %, "
               f"IB force / rho G V {r['ib_force_ratio']:.4f}, {r['steps']} steps, {r['wall_s']:.0f} s",
               flush=True)
@@ -224,7 +251,7 @@ def run(args):
                   f"(the bed's {sample.phi_bed:.4f}), Gebart hexagonal {r['K_gebart_hex']:.4g}, square {r['K_gebart_square']:.4g}", flush=True)
     # --reuse: a table made in passes keeps the rows of the earlier ones
     rows += previous.values()
-    rows.sort(key=lambda r: (pm.ARRAYS.index(r["array"]), r["phi"], r["re"], r["d_over_h"]))
+    rows.sort(key=lambda r: (pm.ARRAYS.index(r["array"]), r["phi"], r["re"], r["viscous_number"], r["d_over_h"]))
     pm.observed_orders(rows)
     write_csv(rows, out / "permeability.csv", args.array)
     table = markdown_table(rows)
@@ -251,11 +278,11 @@ def _fmt(x, spec):
 
 
 def markdown_table(rows):
-    lines = ["| array | phi | d/h | K | reference | error | order | IB force / rho G V | steps | wall [s] | note |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| array | phi | d/h | nu dt/h^2 | K | reference | error | order | IB force / rho G V | steps | wall [s] | note |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         err = "" if not np.isfinite(r["error"]) else f"{100 * r['error']:+.2f} %"
-        lines.append(f"| {r['array']} | {r['phi']:g} | {r['d_over_h']:.2f} | {_fmt(r['K'], '.4g')} | "
+        lines.append(f"| {r['array']} | {r['phi']:g} | {r['d_over_h']:.2f} | {r['viscous_number']:g} | {_fmt(r['K'], '.4g')} | "
                      f"{_fmt(r['reference'], '.4g')} ({r['reference_name']}) | {err} | {_fmt(r['order'], '.2f')} | "
                      f"{_fmt(r['ib_force_ratio'], '.4f')} | {int(r['steps'])} | {r['wall_s']:.0f} | {r['note']} |")
     lines.append("")
@@ -280,13 +307,13 @@ def random_table(rows):
         return []
     lines = ["Random bed: K = F/(3 pi mu d U) (total force per sphere); Re_p = U d / nu; "
              "k = nu U / G the Darcy permeability, k_KC = eps^3 d^2 / (180 phi^2).", "",
-             "| phi | spheres | closest gap [d] | Re_p | d/h | cells | K | van der Hoef 2005 | Hill-Koch-Ladd 2001 "
+             "| phi | spheres | closest gap [d] | Re_p | d/h | nu dt/h^2 | cells | K | van der Hoef 2005 | Hill-Koch-Ladd 2001 "
              "| Kozeny-Carman (180) | Ergun 1952 | Beetstra 2007 | k [m^2] | k / k_KC | IB force / rho G V | steps | wall [s] |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in sel:
         stokes = r["re"] < pm.RE_STOKES
         lines.append(f"| {r['phi']:g} | {int(r['spheres'])} | {r['min_gap']:.4f} | {r['re']:.3g} | {r['d_over_h']:.2f} | "
-                     f"{int(r['cells'])} | {r['K']:.4g} | {_err(r['K'], r['K_van_der_hoef']) if stokes else ''} | "
+                     f"{r['viscous_number']:g} | {int(r['cells'])} | {r['K']:.4g} | {_err(r['K'], r['K_van_der_hoef']) if stokes else ''} | "
                      f"{_err(r['K'], r['K_hill_koch_ladd']) if stokes else ''} | {_err(r['K'], r['K_kozeny_carman'])} | "
                      f"{_err(r['K'], r['K_ergun'])} | {_err(r['K'], r['K_beetstra'])} | {r['darcy_k']:.4g} | "
                      f"{_fmt(r['K_kozeny_carman'] / r['K'] if stokes else float('nan'), '.3f')} | "
@@ -343,10 +370,11 @@ def plot(rows, path, radius_ratio):
             ax.plot(grid, [pm.van_der_hoef(p) for p in grid], "k-", lw=0.8, label="van der Hoef et al. 2005")
             ax.plot(grid, [pm.hill_koch_ladd(p) for p in grid], "k-.", lw=0.8, label="Hill, Koch & Ladd 2001")
             ax.plot(grid, [pm.kozeny_carman(p) for p in grid], "k--", lw=0.8, label="Kozeny-Carman (180)")
-        for res in sorted({round(r["d_over_h"]) for r in sel}):
-            pts = [r for r in sel if round(r["d_over_h"]) == res and np.isfinite(r["K"])]
+        for res, vn in sorted({(round(r["d_over_h"]), r["viscous_number"]) for r in sel}):
+            pts = [r for r in sel if (round(r["d_over_h"]), r["viscous_number"]) == (res, vn) and np.isfinite(r["K"])]
             if pts:
-                ax.plot([r["phi"] for r in pts], [r["K"] for r in pts], "o", label=f"Ekijoka, d/h ~ {res}")
+                ax.plot([r["phi"] for r in pts], [r["K"] for r in pts], "o", label=f"Ekijoka, d/h ~ {res}"
+                        + ("" if vn == pm.VISCOUS_NUMBER else f", nu dt/h^2 {vn:g}"))
         ax.set_yscale("log")
         title = {"sc": "simple-cubic spheres", "fcc": "fcc spheres (against random-array fits)", "square2d": f"square cylinders (c = {radius_ratio:g})",
                  "hex2d": f"hexagonal cylinders (c = {radius_ratio:g})",
@@ -356,12 +384,12 @@ def plot(rows, path, radius_ratio):
                title=title)
         ax.grid(True, which="both", lw=0.3)
         ax.legend(fontsize=7)
-        for phi in phis:
-            pts = sorted((r for r in sel if r["phi"] == phi and np.isfinite(r["error"])),
+        for phi, vn in sorted({(r["phi"], r["viscous_number"]) for r in sel}):
+            pts = sorted((r for r in sel if (r["phi"], r["viscous_number"]) == (phi, vn) and np.isfinite(r["error"])),
                          key=lambda r: r["d_over_h"])
             if pts:
                 ax2.loglog([r["d_over_h"] for r in pts], [abs(r["error"]) for r in pts], "o-",
-                           label=f"phi {phi:g}")
+                           label=f"phi {phi:g}" + ("" if vn == pm.VISCOUS_NUMBER else f", nu dt/h^2 {vn:g}"))
         if inertial:
             # the pressure drop against Re_p, as K (at fixed U, K is -dp/dx over its Stokes scale)
             ax2.cla()
