@@ -96,9 +96,9 @@ N_OUTER, N_CORRECTORS = 1, 3
 # after the forcing leaves a slip that grows as dt^2; the load that the final
 # correction then misses makes F_IB / rho G V 0.97 at 0.1, 0.991 at 0.05, 0.9985 at
 # 0.02 on sc phi 0.125 d/h 8, and K 4.25, 4.122, 4.117); a first stage at 0.5 brings the
-# flow near its steady state in few steps, the second takes it to the small step's
+# flow near its steady state in few steps, the second takes it to the small step's.
 # In a dense bed at coarse resolution the dependence is strong and of the other sign:
-# the random bed at phi 0.55, d/h 4, reads K 37.0, 43.5, 53.5, 65.3 and 81.9 at 0.2, 0.05,
+# the random bed at phi 0.55, d/h 4, reads K 36.4, 43.5, 53.6, 65.5 and 82.1 at 0.2, 0.05,
 # 0.02, 0.01 and 0.005 (no limit in sight); at d/h 8 the same bed moves far less
 # (--viscous-number, docs/validation.md, random bed: the time step). The benchmark's
 # numbers are those of the second stage's step, VISCOUS_NUMBER, unless asked otherwise.
