@@ -28,8 +28,8 @@ K (the csv's header line says which):
 Writes OUTDIR/permeability.csv (array, phi, d_over_h, K, reference, error, order, ...),
 OUTDIR/permeability.md (the table) and OUTDIR/permeability.png (K against phi with the
 references; the error against d/h with its order). The cases stay in OUTDIR/cases/."""
-import copy
 import csv
+import dataclasses
 import time
 from pathlib import Path
 
@@ -163,10 +163,13 @@ def _cases(args):
             raise EkijokaError(f"--viscous-number {vn:g}: nu dt / h^2 must lie in (0, {pm.STAGES[0]:g}]")
     for cell, tag, sample in _cells(args):
         for vn in args.viscous_number:
-            if len(args.viscous_number) > 1:
-                cell = copy.copy(cell)
-            cell.viscous_number = vn
-            yield cell, tag + ("" if vn == pm.VISCOUS_NUMBER else f"_vn{vn:g}"), sample
+            yield (dataclasses.replace(cell, viscous_number=vn),
+                   tag + ("" if vn == pm.VISCOUS_NUMBER else f"_vn{vn:g}"), sample)
+
+
+def _vn_label(vn):
+    """A plot label's note of a step other than the benchmark's."""
+    return "" if vn == pm.VISCOUS_NUMBER else f", nu dt/h^2 {vn:g}"
 
 
 def _cells(args):
@@ -373,8 +376,7 @@ def plot(rows, path, radius_ratio):
         for res, vn in sorted({(round(r["d_over_h"]), r["viscous_number"]) for r in sel}):
             pts = [r for r in sel if (round(r["d_over_h"]), r["viscous_number"]) == (res, vn) and np.isfinite(r["K"])]
             if pts:
-                ax.plot([r["phi"] for r in pts], [r["K"] for r in pts], "o", label=f"Ekijoka, d/h ~ {res}"
-                        + ("" if vn == pm.VISCOUS_NUMBER else f", nu dt/h^2 {vn:g}"))
+                ax.plot([r["phi"] for r in pts], [r["K"] for r in pts], "o", label=f"Ekijoka, d/h ~ {res}{_vn_label(vn)}")
         ax.set_yscale("log")
         title = {"sc": "simple-cubic spheres", "fcc": "fcc spheres (against random-array fits)", "square2d": f"square cylinders (c = {radius_ratio:g})",
                  "hex2d": f"hexagonal cylinders (c = {radius_ratio:g})",
@@ -389,7 +391,7 @@ def plot(rows, path, radius_ratio):
                          key=lambda r: r["d_over_h"])
             if pts:
                 ax2.loglog([r["d_over_h"] for r in pts], [abs(r["error"]) for r in pts], "o-",
-                           label=f"phi {phi:g}" + ("" if vn == pm.VISCOUS_NUMBER else f", nu dt/h^2 {vn:g}"))
+                           label=f"phi {phi:g}{_vn_label(vn)}")
         if inertial:
             # the pressure drop against Re_p, as K (at fixed U, K is -dp/dx over its Stokes scale)
             ax2.cla()
